@@ -14,10 +14,11 @@ Checks (each with error, tolerance and verdict):
   mixes frames);
 - **run-up peak vs critical speed**: constant-acceleration run-ups through the first forward
   critical speed at two dimensionless sweep rates :math:`a = \dot\Omega/\omega_c^2` (1e-3) and
-  :math:`a/4`. The peak lags the critical speed by about :math:`c\sqrt a` (Lewis 1932;
+  :math:`a/4`. The peak lags the steady-state peak by about :math:`c\sqrt a` (Lewis 1932;
   Markert & Seidler 2001, Meccanica 36:49), so ``2 peak(a/4) - peak(a)`` extrapolates to zero
-  sweep rate; that value must lie within 2 % of the linear critical speed. The slower
-  rate's own peak is reported with its rate.
+  sweep rate; that value must lie within 2 % of the speed of the linear model's steady
+  unbalance-response peak, which (third check) is the critical speed for light damping.
+  The slower rate's own peak is reported with its rate.
 """
 
 from __future__ import annotations
@@ -53,14 +54,28 @@ class Check:
                    float(tolerance), bool(error <= tolerance))
 
 
+def conservative(model: RotorModel) -> RotorModel:
+    """The model without damping: bearing damping zero, AMBs reduced to their position
+    stiffness k_s + k_i K_p (no derivative term, hence no filter)."""
+    bearings = []
+    for bearing in model.bearings:
+        law = bearing.amb
+        if law is not None:
+            law = replace(law, kd=0.0, derivative_filter_time_constant=0.0)
+        bearings.append(replace(bearing, cxx=0.0, cyy=0.0, cxy=0.0, cyx=0.0, amb=law))
+    return replace(model, bearings=tuple(bearings))
+
+
 def standstill_checks(model: RotorModel, n_modes: int = 6, tolerance: float = 0.01,
                       options=None, max_frequency: float | None = None):
-    """Linear natural frequencies at rest vs the multibody eigenvalues at rest, for the
-    modes below ``max_frequency`` (rad/s; the first pair always)."""
+    """Undamped natural frequencies at rest: the linear model's against the multibody
+    system's (``ComputeODE2Eigenvalues`` uses mass and stiffness only), for the modes
+    below ``max_frequency`` (rad/s; the first pair always). The damped behaviour is
+    compared by the Campbell checks (identified from transients, 0 rpm included)."""
     from .linear.modal import modal
     from .mbs.rotor import build_multibody
 
-    linear = modal(model, 0.0, n_modes=n_modes).natural_frequency_rad_s
+    linear = modal(conservative(model), 0.0, n_modes=n_modes).natural_frequency_rad_s
     rotor = build_multibody(model, SpeedProfile(kind="ramp", final_speed=0.0, ramp_time=1.0),
                             options=options)
     rotor.mbs.Assemble()
@@ -209,8 +224,12 @@ def frf_checks(model: RotorModel, speed: float, station: float | None = None,
 
     station = float(station if station is not None else
                     (model.disks[0].position if model.disks else _generic_station(model)))
-    lowest = float(modal(model, speed, 1).damped_frequency_rad_s[0])
-    top = float(modal(model, speed, 6).damped_frequency_rad_s[-1])
+    modes = modal(model, speed, 8)
+    # the record must resolve the lowest mode that rings (not a nearly critically damped
+    # precession of an AMB rotor at speed, damping ratio ~1)
+    ringing = modes.damped_frequency_rad_s[modes.damping_ratio < 0.9]
+    lowest = float(ringing[0] if len(ringing) else modes.damped_frequency_rad_s[0])
+    top = float(modes.damped_frequency_rad_s[min(5, len(modes.eigenvalues) - 1)])
     record = record or 40 * 2 * math.pi / lowest
     step = step or min(2 * math.pi / top / 30, 2 * math.pi / max(speed, 1.0) / 40)
     pulse = 20 * step
@@ -257,9 +276,33 @@ def frf_checks(model: RotorModel, speed: float, station: float | None = None,
     return checks, (omegas, linear, measured, sigma)
 
 
+def steady_peak_speed(model: RotorModel, station: float, low: float, high: float,
+                      points: int = 601) -> float:
+    """Speed (rad/s) in [low, high] of the largest steady unbalance orbit at ``station``
+    (the orbit's major semi-axis; parabolic refinement of the grid maximum)."""
+    from .linear.response import unbalance_response
+
+    speeds = np.linspace(low, high, points)
+    response = unbalance_response(model, speeds, station)
+    phase = np.exp(1j * np.linspace(0.0, np.pi, 90, endpoint=False))
+    radius = np.max(np.hypot(np.real(np.outer(response.x, phase)),
+                             np.real(np.outer(response.y, phase))), axis=1)
+    i = int(np.clip(np.argmax(radius), 1, points - 2))
+    a, b, c = radius[i - 1: i + 2]
+    shift = 0.5 * (a - c) / (a - 2 * b + c) if a - 2 * b + c != 0 else 0.0
+    return float(speeds[i] + shift * (speeds[1] - speeds[0]))
+
+
 def runup_peak_check(model: RotorModel, sweep_rate: float = 1e-3, tolerance: float = 0.02,
                      station: float | None = None, options=None):
-    """Run-up peak speed (extrapolated to zero sweep rate) vs the first forward critical."""
+    """Run-up peak speed (extrapolated to zero sweep rate) vs the speed of the linear
+    steady-state unbalance peak, and that speed vs the first forward critical speed.
+
+    A slow run-up converges to the steady-state response, whose peak lies at the critical
+    speed only for light damping: for a single mode of damping ratio zeta the orbit peaks
+    at w_c / sqrt(1 - 2 zeta^2) (7 % above it for zeta = 0.25, as on a PD-controlled
+    magnetic bearing). Both speeds are returned with the data (and printed in the report).
+    """
     from .linear.campbell import campbell
     from .mbs.runup import IntegratorSettings, simulate_runup
 
@@ -274,6 +317,7 @@ def runup_peak_check(model: RotorModel, sweep_rate: float = 1e-3, tolerance: flo
         return [], None
     critical = forward[0].speed_rad_s
     station = station if station is not None else float(model.unbalances[0].position)
+    steady = steady_peak_speed(model, station, 0.7 * critical, 1.3 * critical)
     peaks = []
     for rate in (sweep_rate, sweep_rate / 4):
         acceleration = rate * critical**2
@@ -289,16 +333,30 @@ def runup_peak_check(model: RotorModel, sweep_rate: float = 1e-3, tolerance: flo
         peaks.append(float(result.speed[np.argmax(result.orbit_radius[:, k])]))
     extrapolated = 2 * peaks[1] - peaks[0]
     checks = [
-        Check.relative("run-up peak (zero sweep rate extrapolation)",
-                       "speed of largest orbit (rad/s)", critical, extrapolated, tolerance),
-        Check.relative(f"run-up peak at sweep rate {sweep_rate / 4:.1e} (dOmega/dt / w_c^2)",
-                       "speed of largest orbit (rad/s)", critical, peaks[1], 2 * tolerance),
+        Check.relative("run-up peak (zero sweep rate extrapolation) vs steady-state peak",
+                       "speed of largest orbit (rad/s)", steady, extrapolated, tolerance),
+        Check.relative(f"run-up peak at sweep rate {sweep_rate / 4:.1e} (dOmega/dt / w_c^2)"
+                       " vs steady-state peak",
+                       "speed of largest orbit (rad/s)", steady, peaks[1], 2 * tolerance),
     ]
-    return checks, {"critical_rad_s": critical, "peaks_rad_s": peaks,
+    return checks, {"critical_rad_s": critical, "steady_peak_rad_s": steady,
+                    "peaks_rad_s": peaks,
                     "sweep_rates": [sweep_rate, sweep_rate / 4]}
 
 
-def report_markdown(model_name: str, checks, figures, command: str = "") -> str:
+def runup_note(data) -> str:
+    """One report line on the run-up reference speeds (``runup_peak_check`` data)."""
+    critical, steady = data["critical_rad_s"], data["steady_peak_rad_s"]
+    return (f"Run-up: first forward critical speed {critical:.2f} rad/s "
+            f"({rad_s_to_rpm(critical):.0f} rpm); the linear steady unbalance orbit peaks at "
+            f"{steady:.2f} rad/s ({100 * (steady / critical - 1):+.2f} %, the shift by "
+            f"damping), which a slow run-up converges to. Peaks at sweep rates "
+            + ", ".join(f"{r:.1e}" for r in data["sweep_rates"]) + " (dOmega/dt / w_c^2): "
+            + ", ".join(f"{p:.2f}" for p in data["peaks_rad_s"]) + " rad/s.")
+
+
+def report_markdown(model_name: str, checks, figures, command: str = "",
+                    notes=()) -> str:
     lines = [f"# Validation: {model_name}", "",
              "Linear beam FE model vs the geometrically nonlinear Exudyn model, written by "
              f"`{command}`." if command else "Linear beam FE model vs the geometrically "
@@ -310,6 +368,7 @@ def report_markdown(model_name: str, checks, figures, command: str = "") -> str:
                      f"{c.error:.2e} | {c.tolerance:.0e} | {'pass' if c.passed else 'FAIL'} |")
     passed = sum(c.passed for c in checks)
     lines += ["", f"{passed} of {len(checks)} checks pass.", ""]
+    lines += [line for note in notes for line in (note, "")]
     for title, name in figures:
         lines += [f"## {title}", "", f"![{title}]({name})", ""]
     return "\n".join(lines)

@@ -116,16 +116,78 @@ def test_interrupted_run_leaves_complete_files(tmp_path):
     assert (out / "solution.sol").exists() and not list(out.glob(".*"))
 
 
-def test_unsupported_bearing_is_a_clear_error():
-    from rotormbs.mbs.rotor import build_multibody
+def test_unsupported_bearings_are_clear_errors():
+    from rotormbs.mbs.rotor import MultibodyOptions, build_multibody
 
     model = rotormbs.load_model(MODELS / "friswell_5_9_1.toml")
     cross = dataclasses.replace(model, bearings=(
         Bearing(position=0.0, kxx=1e6, kyy=1e6, kxy=1e5), model.bearings[1]))
+    profile = SpeedProfile(kind="ramp", final_speed=1.0, ramp_time=1.0)
     with pytest.raises(ModelError) as info:
-        build_multibody(cross, SpeedProfile(kind="ramp", final_speed=1.0, ramp_time=1.0))
+        build_multibody(cross, profile, options=MultibodyOptions(shaft="ffrf"))
     assert str(info.value) == ("multibody model: bearing 1: cross-coupled terms (kxy, kyx, "
-                               "cxy, cyx) are not supported yet; use the linear model")
+                               "cxy, cyx) are not supported with shaft = 'ffrf'; use "
+                               "shaft = 'beam'")
+    amb = rotormbs.load_model(MODELS / "amb_rotor.toml")
+    law = dataclasses.replace(amb.bearings[0].amb, saturation_current=1.0)
+    saturated = dataclasses.replace(amb, bearings=(
+        dataclasses.replace(amb.bearings[0], amb=law), amb.bearings[1]))
+    with pytest.raises(ModelError) as info:
+        build_multibody(saturated, profile)
+    assert str(info.value) == ("multibody model: bearing 1: AMB current saturation is not "
+                               "supported yet in the multibody model")
+
+
+def _orbit_vs_linear(model, speed, station, duration, step):
+    """Steady orbit semi-axes (x, y) at a constant speed, multibody and linear (m)."""
+    from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
+
+    profile = SpeedProfile(kind="ramp", final_speed=speed, ramp_time=1e-6, start_speed=speed)
+    result = simulate_runup(model, profile, duration, IntegratorSettings(step=step),
+                            stations=(station,), progress=False)
+    assert result.complete
+    k = int(np.argmin(np.abs(result.stations - station)))
+    tail = result.time > duration - 2 * 2 * np.pi / speed
+    measured = [0.5 * (v[tail, k].max() - v[tail, k].min()) for v in (result.x, result.y)]
+    linear = rotormbs.unbalance_response(model, [speed], station)
+    return np.array(measured), np.array([abs(linear.x[0]), abs(linear.y[0])])
+
+
+def test_cross_coupled_bearing_matches_linear_response():
+    """Jeffcott rotor, damped at the disk, on orthotropic bearings (kyy = 3 kxx) with
+    cross-coupled stiffness kxy = -kyx = 0.5 kxx (fluid-film-like) and cross damping,
+    stable at 150 rad/s (checked): the multibody orbit at that constant speed equals the
+    linear steady response within 0.5 % (measured 0.05 %). The orbit is elliptic, and the
+    transposed cross terms would give orbits 3-4 % smaller, so the sign convention of the
+    off-diagonal terms is tested."""
+    model = rotormbs.load_model(MODELS / "jeffcott.toml")
+    bearings = tuple(dataclasses.replace(b, kyy=3.0 * b.kxx, kxy=0.5 * b.kxx,
+                                         kyx=-0.5 * b.kxx, cxy=300.0, cyx=-100.0)
+                     for b in model.bearings)
+    coupled = dataclasses.replace(model, bearings=bearings + (
+        Bearing(position=0.3, cxx=400.0, cyy=400.0),))
+    assert np.all(rotormbs.modal(coupled, 150.0, 6).damping_ratio > 0)
+    measured, linear = _orbit_vs_linear(coupled, 150.0, 0.3, 0.6, 3e-4)
+    transposed = rotormbs.unbalance_response(dataclasses.replace(coupled, bearings=tuple(
+        dataclasses.replace(b, kxy=b.kyx, kyx=b.kxy, cxy=b.cyx, cyx=b.cxy)
+        for b in coupled.bearings)), [150.0], 0.3)
+    assert abs(linear[0] / linear[1] - 1) > 0.05  # elliptic: x and y differ
+    assert abs(transposed.x[0]) / linear[0] < 0.98
+    np.testing.assert_allclose(measured, linear, rtol=5e-3)
+
+
+def test_amb_derivative_filter_matches_linear_response():
+    """AMB rotor with PD control whose derivative rolls off at tau = 0.1 ms (a Maxwell
+    branch in the multibody model, the filter state in the linear one), unbalance at the
+    impeller, constant 400 rad/s: orbit within 0.5 % of the linear steady response
+    (measured 0.08 / 0.14 %)."""
+    from rotormbs.model import Unbalance
+
+    model = rotormbs.load_model(MODELS / "amb_rotor.toml")
+    unbalanced = dataclasses.replace(model, unbalances=(
+        Unbalance(position=0.35, mass_eccentricity=1e-4),))
+    measured, linear = _orbit_vs_linear(unbalanced, 400.0, 0.35, 0.3, 2e-4)
+    np.testing.assert_allclose(measured, linear, rtol=5e-3)
 
 
 @pytest.mark.parametrize("args, message", [

@@ -74,6 +74,7 @@ def _run(args) -> list[Path]:
         campbell_checks,
         frf_checks,
         report_markdown,
+        runup_note,
         runup_peak_check,
         standstill_checks,
         validation_dict,
@@ -109,15 +110,19 @@ def _run(args) -> list[Path]:
     checks += frf
     plot_frf_overlay(frf_data, frf_speed, out / "frf_overlay.png", f"{model.name}: FRF")
     figures.append(("FRF: linear model and multibody transient", "frf_overlay.png"))
+    notes = []
     if not args.quick:
-        runup, _ = runup_peak_check(model, options=options)
+        runup, data = runup_peak_check(model, options=options)
         checks += runup
+        if data is not None:
+            notes.append(runup_note(data))
     written = [write_json(out / "validation.json", validation_dict(checks)),
                write_text(out / "report.md", report_markdown(
                    model.name, checks, figures,
                    command=f"rotormbs validate {args.model} --out {args.out}"
                    + (f" --speeds-rpm {args.speeds_rpm}" if args.speeds_rpm else "")
-                   + (" --quick" if args.quick else "") + f" --shaft {args.shaft}")),
+                   + (" --quick" if args.quick else "") + f" --shaft {args.shaft}",
+                   notes=notes)),
                out / "campbell_overlay.png", out / "frf_overlay.png"]
     failed = sum(not c.passed for c in checks)
     if failed:

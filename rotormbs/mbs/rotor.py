@@ -131,6 +131,11 @@ class MultibodyOptions:
     ffrf_stiffness_damping
         Stiffness-proportional damping (s) on the FFRF modal coordinates (rotating,
         internal damping; 0 like the linear model).
+    blade_subdivisions
+        Geometrically exact elements per element of a blade row (``elements`` in the
+        model file), for the same reason as ``beam_subdivisions``. Measured on the pump
+        model at rest, coupled blade-row modes vs the linear model: +0.9 % with 1,
+        +0.15 % with 2 (the default), -0.06 % with 4.
     """
 
     axial_stiffness: float | None = None
@@ -144,6 +149,7 @@ class MultibodyOptions:
     ffrf_axial_element_size: float | None = None
     ffrf_eigenmodes: int = 12
     ffrf_stiffness_damping: float = 0.0
+    blade_subdivisions: int = 2
 
     def __post_init__(self):
         if self.drive not in DRIVES:
@@ -176,6 +182,9 @@ class MultibodyRotor:
     station_markers: dict[float, int] = field(default_factory=dict)
     shaft: str = "beam"
     flexible_body: object = None
+    turbo_nodes: list[int] = field(default_factory=list)
+    turbo_nodes_z: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    blade_sensors: list[tuple[str, int, int]] = field(default_factory=list)
 
 
 def _exudyn():
@@ -200,16 +209,16 @@ def _beam_section(section, exu):
     return data
 
 
-def _check_supported(model: RotorModel) -> None:
+def _check_supported(model: RotorModel, shaft: str) -> None:
     for number, bearing in enumerate(model.bearings, start=1):
         where = f"multibody model: bearing {number}"
-        if any(getattr(bearing, k) != 0.0 for k in ("kxy", "kyx", "cxy", "cyx")):
-            raise ModelError(f"{where}: cross-coupled terms (kxy, kyx, cxy, cyx) are not "
-                             "supported yet; use the linear model")
         law = bearing.amb
-        if law is not None and law.derivative_filter_time_constant > 0.0:
-            raise ModelError(f"{where}: an AMB derivative filter is not supported yet in the "
-                             "multibody model (set derivative_filter_time_constant = 0)")
+        if shaft == "ffrf" and _cross_coupled(bearing):
+            raise ModelError(f"{where}: cross-coupled terms (kxy, kyx, cxy, cyx) are not "
+                             "supported with shaft = 'ffrf'; use shaft = 'beam'")
+        if shaft == "ffrf" and law is not None and law.derivative_filter_time_constant > 0.0:
+            raise ModelError(f"{where}: an AMB derivative filter is not supported with "
+                             "shaft = 'ffrf'; use shaft = 'beam'")
         if law is not None and law.saturation_current is not None:
             raise ModelError(f"{where}: AMB current saturation is not supported yet in the "
                              "multibody model")
@@ -229,9 +238,15 @@ def drive_constants(polar_inertia: float, options: MultibodyOptions) -> tuple[fl
 
 
 def rotor_polar_inertia(model: RotorModel) -> float:
-    """Polar moment of inertia of shaft and disks about the axis (kg m^2)."""
-    shaft = sum(s.material.rho * 2.0 * s.second_moment * s.length for s in model.shaft)
-    return shaft + sum(d.Ip for d in model.disks)
+    """Polar moment of inertia of the whole rotor about the axis (kg m^2): shaft, disks,
+    turbo with its disks, blade rows (each blade mu (R_t^3 - R_h^3) / 3)."""
+    sections = list(model.shaft) + (list(model.turbo.sections) if model.turbo else [])
+    disks = list(model.disks) + (list(model.turbo.disks) if model.turbo else [])
+    total = sum(s.material.rho * 2.0 * s.second_moment * s.length for s in sections)
+    total += sum(d.Ip for d in disks)
+    return total + sum(row.blades * row.material.rho * row.area
+                       * (row.tip_radius**3 - row.root_radius**3) / 3.0
+                       for row in model.blade_rows)
 
 
 def build_multibody(
@@ -260,23 +275,33 @@ def build_multibody(
         Also record every node's displacement (for animations).
     """
     options = options or MultibodyOptions()
-    _check_supported(model)
+    _check_supported(model, options.shaft)
     if options.shaft == "ffrf":
         return _build_ffrf(model, stations, options, initial_speed, node_sensors)
-    exu, ut = _exudyn()
-    mesh = assemble(model, stations=stations).mesh
-    divisions = int(options.beam_subdivisions)
+    return _build_beam(model, stations, options, initial_speed, node_sensors)
+
+
+#: Beam-node orientation: local x (the beam axis) along global z.
+def _axis_rotation(ut):
+    return ut.RotationMatrixY(-math.pi / 2)
+
+
+def _local_offset(radius: float, phase_deg: float) -> list[float]:
+    """Global (r cos p, r sin p, 0) in a beam node's local frame (local x = global z)."""
+    phase = math.radians(phase_deg)
+    return [0.0, radius * math.sin(phase), -radius * math.cos(phase)]
+
+
+def _add_beam_chain(mbs, exu, ut, mesh, divisions: int, initial_speed: float):
+    """Geometrically exact beams on ``mesh`` (``divisions`` per element), spinning about z.
+
+    Returns the beam nodes, their axial coordinates and the nodes at the mesh's nodes.
+    """
     beam_z = [float(mesh.nodes_z[0])]
     for element in mesh.elements:
         z0 = float(mesh.nodes_z[element.node])
         beam_z += [z0 + element.length * k / divisions for k in range(1, divisions + 1)]
-    beam_z = np.array(beam_z)
-    # mesh node i of the linear model is beam node divisions * i
-    system_container = exu.SystemContainer()
-    mbs = system_container.AddSystem()
-
-    axis_rotation = ut.RotationMatrixY(-math.pi / 2)  # local x (beam axis) -> global z
-    euler0 = list(ut.RotationMatrix2EulerParameters(axis_rotation))
+    euler0 = list(ut.RotationMatrix2EulerParameters(_axis_rotation(ut)))
     euler_rate = list(ut.AngularVelocity2EulerParameters_t([0.0, 0.0, initial_speed], euler0))
     nodes = [
         mbs.AddNode(ut.NodeRigidBodyEP(referenceCoordinates=[0.0, 0.0, float(z)] + euler0,
@@ -290,43 +315,213 @@ def build_multibody(
             mbs.AddObject(ut.ObjectBeamGeometricallyExact(
                 nodeNumbers=[nodes[first], nodes[first + 1]],
                 length=element.length / divisions, sectionData=section))
-    mesh_nodes = nodes[::divisions]
+    return nodes, np.array(beam_z), nodes[::divisions]
+
+
+def _add_disks(mbs, ut, disks, body_mesh, mesh_nodes, label, unbalance_at=None):
+    """Rigid disks sharing their beam node; unbalances at a disk move its centre of mass."""
+    unbalance_at = {} if unbalance_at is None else unbalance_at
+    for number, disk in enumerate(disks, start=1):
+        node = body_mesh.node_at(disk.position, f"{label} {number}")
+        offset = np.zeros(3)
+        for u in unbalance_at.pop(node, []):
+            offset += np.array(_local_offset(u.mass_eccentricity / disk.mass, u.phase_deg))
+        mbs.AddObject(ut.ObjectRigidBody(
+            nodeNumber=mesh_nodes[node], mass=disk.mass,
+            inertia=[disk.Ip, disk.Id, disk.Id, 0.0, 0.0, 0.0], centerOfMass=list(offset)))
+
+
+def _rigid_link(mbs, ut, node: int, offset: float):
+    """A rigid marker ``offset`` (m) along the axis from a beam node (a massless rigid
+    body on the node carries it: the node's cross-section moved rigidly)."""
+    if offset == 0.0:
+        return mbs.AddMarker(ut.MarkerNodeRigid(nodeNumber=node))
+    body = mbs.AddObject(ut.ObjectRigidBody(nodeNumber=node, mass=0.0, inertia=[0.0] * 6))
+    return mbs.AddMarker(ut.MarkerBodyRigid(bodyNumber=body, localPosition=[offset, 0.0, 0.0]))
+
+
+def joint_connector_stiffness(joint) -> np.ndarray:
+    r"""6x6 stiffness of a bolted joint for a RigidBodySpringDamper, in the beam node frame
+    (local x = shaft axis): axial, lateral, lateral, torsion, tilt, tilt.
+
+    Lateral :math:`k_p` and tilt :math:`k_c` are the linear model's
+    (:func:`rotormbs.linear.joint.contact_annulus_stiffnesses`). The beam nodes of the
+    multibody model also move axially and in torsion, so the same bed of contact springs
+    gives two more terms: a uniform axial separation :math:`\Delta z` stretches every
+    normal spring, :math:`U = \tfrac12 k_f A\,\Delta z^2`; a relative twist
+    :math:`\varphi` moves a point at radius :math:`\rho` by :math:`\rho\varphi`
+    tangentially, :math:`U = \tfrac12 k_q \iint \rho^2 dS\,\varphi^2
+    = \tfrac12 k_q \tfrac{\pi}{2}(R_o^4 - R_i^4)\varphi^2`.
+    """
+    from ..linear.joint import contact_annulus_stiffnesses
+
+    lateral, tilt = contact_annulus_stiffnesses(joint.k_f, joint.k_q, joint.inner_radius,
+                                                joint.outer_radius)
+    area = math.pi * (joint.outer_radius**2 - joint.inner_radius**2)
+    polar = 0.5 * math.pi * (joint.outer_radius**4 - joint.inner_radius**4)
+    return np.diag([joint.k_f * area, lateral, lateral, joint.k_q * polar, tilt, tilt])
+
+
+def blade_section(row, exu, scale: float = 1.0):
+    """Exudyn section of one flap blade (times ``scale`` blades), local x radial,
+    y along the chord, z along the shaft axis (the flap direction).
+
+    The model gives A = w t and the flap second moment I = w t^3 / 12; then
+    t = sqrt(12 I / A), w = A / t, the lag moment is A w^2 / 12, and Saint-Venant's
+    torsion constant of a thin rectangle w t^3 / 3 (1 - 0.63 t / w); shear coefficient 5/6.
+    """
+    material = row.material
+    area, flap = row.area, row.second_moment
+    thickness = math.sqrt(12.0 * flap / area)
+    width = area / thickness
+    lag = area * width**2 / 12.0
+    torsion = width * thickness**3 / 3.0 * max(1.0 - 0.63 * thickness / width, 0.1)
+    shear = 5.0 / 6.0 * material.G * area
+    data = exu.BeamSection()
+    # Strains (axial, shear y, shear z, torsion, bending about y, bending about z).
+    data.stiffnessMatrix = scale * np.diag([material.E * area, shear, shear,
+                                            material.G * torsion, material.E * flap,
+                                            material.E * lag])
+    data.massPerLength = scale * material.rho * area
+    data.inertia = scale * material.rho * np.diag([flap + lag, flap, lag])
+    return data
+
+
+def blade_groups(row) -> int:
+    """Number of beams a row is modelled with: its groups (every blade if none)."""
+    return row.groups or row.blades
+
+
+def _add_blade_row(mbs, exu, ut, row, turbo_node: int, options, initial_speed: float):
+    """One beam per circumferential group (its blades' section summed), clamped to the
+    turbo node at the root radius; returns (root node, tip node) of each group beam."""
+    groups = blade_groups(row)
+    scale = row.blades / groups
+    section = blade_section(row, exu, scale)
+    n_elements = row.elements * int(options.blade_subdivisions)
+    h = row.length / n_elements
+    hub = mbs.AddObject(ut.ObjectRigidBody(nodeNumber=turbo_node, mass=0.0, inertia=[0.0] * 6))
+    turbo_frame = np.asarray(_axis_rotation(ut))
+    ends = []
+    for g in range(groups):
+        phi = row.first_angle_deg + 360.0 * g / groups
+        frame = np.asarray(ut.RotationMatrixZ(math.radians(phi)))  # x radial, z axial
+        euler0 = list(ut.RotationMatrix2EulerParameters(frame))
+        euler_rate = list(ut.AngularVelocity2EulerParameters_t([0.0, 0.0, initial_speed],
+                                                               euler0))
+        radial = frame[:, 0]
+        nodes = []
+        for k in range(n_elements + 1):
+            r = row.root_radius + k * h
+            velocity = initial_speed * r * frame[:, 1]
+            nodes.append(mbs.AddNode(ut.NodeRigidBodyEP(
+                referenceCoordinates=list(r * radial + [0.0, 0.0, row.position]) + euler0,
+                initialVelocities=list(velocity) + euler_rate)))
+        for k in range(n_elements):
+            mbs.AddObject(ut.ObjectBeamGeometricallyExact(
+                nodeNumbers=[nodes[k], nodes[k + 1]], length=h, sectionData=section))
+        # the joint frame at the root: the blade's reference frame seen from the turbo node
+        root = mbs.AddMarker(ut.MarkerBodyRigid(bodyNumber=hub, localHT=exu.HT(
+            rotation=turbo_frame.T @ frame,
+            translation=_local_offset(row.root_radius, phi))))
+        mbs.AddObject(ut.GenericJoint(
+            markerNumbers=[root, mbs.AddMarker(ut.MarkerNodeRigid(nodeNumber=nodes[0]))],
+            constrainedAxes=[1] * 6))
+        ends.append((nodes[0], nodes[-1]))
+    return ends
+
+
+def _amb_filter(mbs, ut, law, node_marker, ground, z: float) -> int:
+    r"""Derivative roll-off of an AMB as a Maxwell element (exact for the linear law).
+
+    The filtered derivative force :math:`k_i K_d\, s x/(1 + s\tau)` is that of a spring
+    :math:`k_m = k_i K_d/\tau` in series with a damper :math:`c = k_i K_d`: the point u
+    between them obeys :math:`c\dot u = k_m (x - u)`, i.e. :math:`\tau\dot u = x - u`, the
+    linear model's filter state. The point carries a small mass
+    :math:`m = 10^{-4}\tau c` (it must have one): its own pole :math:`-c/m` lies 1e4
+    times beyond the filter's, and it moves the filter pole by a relative 1e-4.
+    Returns the spring connector (its force is the branch's force on the rotor).
+    """
+    c = law.current_gain * law.kd
+    tau = law.derivative_filter_time_constant
+    point = mbs.AddNode(ut.NodePoint2D(referenceCoordinates=[0.0, 0.0]))
+    mbs.AddObject(ut.ObjectMassPoint2D(nodeNumber=point, mass=1e-4 * tau * c))
+    point_marker = mbs.AddMarker(ut.MarkerNodePosition(nodeNumber=point))
+    branch = mbs.AddObject(ut.ObjectConnectorCartesianSpringDamper(
+        markerNumbers=[point_marker, node_marker], stiffness=[c / tau, c / tau, 0.0],
+        damping=[0.0, 0.0, 0.0], offset=[0.0, 0.0, z]))
+    ground_marker = mbs.AddMarker(ut.MarkerBodyPosition(bodyNumber=ground,
+                                                        localPosition=[0.0, 0.0, 0.0]))
+    mbs.AddObject(ut.ObjectConnectorCartesianSpringDamper(
+        markerNumbers=[ground_marker, point_marker], stiffness=[0.0, 0.0, 0.0],
+        damping=[c, c, 0.0]))
+    return branch
+
+
+def _cross_coupled(bearing) -> bool:
+    return any(getattr(bearing, k) != 0.0 for k in ("kxy", "kyx", "cxy", "cyx"))
+
+
+def _build_beam(model: RotorModel, stations, options: MultibodyOptions, initial_speed: float,
+                node_sensors: bool) -> MultibodyRotor:
+    """The geometrically exact beam variant of :func:`build_multibody`."""
+    exu, ut = _exudyn()
+    bodies = assemble(model, stations=stations).bodies
+    mesh = bodies.bodies[0].mesh
+    divisions = int(options.beam_subdivisions)
+    system_container = exu.SystemContainer()
+    mbs = system_container.AddSystem()
+    nodes, beam_z, mesh_nodes = _add_beam_chain(mbs, exu, ut, mesh, divisions, initial_speed)
 
     unbalance_at: dict[int, list] = {}
     for number, unbalance in enumerate(model.unbalances, start=1):
         node = mesh.node_at(unbalance.position, f"unbalance {number}")
         unbalance_at.setdefault(node, []).append(unbalance)
-
-    def local_offset(radius, phase_deg):
-        # global (cos p, sin p, 0) is local (0, sin p, -cos p) for the axis rotation above
-        phase = math.radians(phase_deg)
-        return [0.0, radius * math.sin(phase), -radius * math.cos(phase)]
-
-    disk_nodes = set()
-    for number, disk in enumerate(model.disks, start=1):
-        node = mesh.node_at(disk.position, f"disk {number}")
-        disk_nodes.add(node)
-        offset = np.zeros(3)
-        for u in unbalance_at.pop(node, []):
-            offset += np.array(local_offset(u.mass_eccentricity / disk.mass, u.phase_deg))
-        mbs.AddObject(ut.ObjectRigidBody(
-            nodeNumber=mesh_nodes[node], mass=disk.mass,
-            inertia=[disk.Ip, disk.Id, disk.Id, 0.0, 0.0, 0.0],
-            centerOfMass=list(offset)))
+    _add_disks(mbs, ut, model.disks, mesh, mesh_nodes, "disk", unbalance_at)
     for node, unbalances in unbalance_at.items():
+        # no disk here: a point mass m e / r on the shaft surface
         section = next(e.section for e in mesh.elements if e.node in (node, node - 1))
         radius = section.outer_diameter / 2.0
         for u in unbalances:
             mbs.AddObject(ut.ObjectRigidBody(
                 nodeNumber=mesh_nodes[node], mass=u.mass_eccentricity / radius,
-                inertia=[0.0] * 6, centerOfMass=local_offset(radius, u.phase_deg)))
+                inertia=[0.0] * 6, centerOfMass=_local_offset(radius, u.phase_deg)))
 
     ground = mbs.AddObject(ut.ObjectGround())
-    lateral = [max(b.stiffness_matrix[0][0], b.stiffness_matrix[1][1]) for b in model.bearings]
-    axial = options.axial_stiffness or 10.0 * max(lateral + [1e6])
     rotor = MultibodyRotor(model=model, system_container=system_container, mbs=mbs,
                            nodes=nodes, nodes_z=beam_z, drive=-1,
                            polar_inertia=rotor_polar_inertia(model))
+
+    if model.turbo is not None:
+        turbo_mesh = bodies.body(model.turbo.name).mesh
+        _, turbo_z, turbo_nodes = _add_beam_chain(mbs, exu, ut, turbo_mesh, divisions,
+                                                  initial_speed)
+        rotor.turbo_nodes = turbo_nodes
+        rotor.turbo_nodes_z = np.asarray(turbo_mesh.nodes_z)
+        _add_disks(mbs, ut, model.turbo.disks, turbo_mesh, turbo_nodes, "turbo disk")
+        for number, joint in enumerate(model.joints, start=1):
+            shaft_node = mesh_nodes[mesh.node_at(joint.shaft_position, f"joint {number}")]
+            turbo_node = turbo_nodes[turbo_mesh.node_at(joint.turbo_position,
+                                                        f"joint {number}")]
+            # The shaft's cross-section carried rigidly to the contact plane, as in the
+            # linear model (assembly._joint_transformation).
+            shaft_marker = _rigid_link(mbs, ut, shaft_node,
+                                       joint.turbo_position - joint.shaft_position)
+            mbs.AddObject(ut.RigidBodySpringDamper(
+                markerNumbers=[shaft_marker, mbs.AddMarker(ut.MarkerNodeRigid(
+                    nodeNumber=turbo_node))],
+                stiffness=joint_connector_stiffness(joint), damping=np.zeros((6, 6))))
+        for number, row in enumerate(model.blade_rows, start=1):
+            node = turbo_nodes[turbo_mesh.node_at(row.position, f"blade row {number}")]
+            ends = _add_blade_row(mbs, exu, ut, row, node, options, initial_speed)
+            root, tip = ends[0]
+            label = row.name or f"blade row {number}"
+            rotor.blade_sensors.append((label, *(mbs.AddSensor(ut.SensorNode(
+                nodeNumber=n, outputVariableType=exu.OutputVariableType.Displacement,
+                storeInternal=True)) for n in (root, tip))))
+
+    lateral = [max(b.stiffness_matrix[0][0], b.stiffness_matrix[1][1]) for b in model.bearings]
+    axial = options.axial_stiffness or 10.0 * max(lateral + [1e6])
     axial_done = False
     for number, bearing in enumerate(model.bearings, start=1):
         node = mesh.node_at(bearing.position, f"bearing {number}")
@@ -345,15 +540,37 @@ def build_multibody(
         k_axial = 0.0 if axial_done else axial
         c_axial = 0.0 if axial_done else 2.0 * 0.1 * math.sqrt(axial * _rotor_mass(model))
         axial_done = True
-        ground_marker = mbs.AddMarker(ut.MarkerBodyPosition(
-            bodyNumber=ground, localPosition=[0.0, 0.0, float(mesh.nodes_z[node])]))
-        node_marker = mbs.AddMarker(ut.MarkerNodePosition(nodeNumber=mesh_nodes[node]))
-        connector = mbs.AddObject(ut.ObjectConnectorCartesianSpringDamper(
-            markerNumbers=[ground_marker, node_marker],
-            stiffness=[k[0][0], k[1][1], k_axial], damping=[c[0][0], c[1][1], c_axial]))
-        rotor.bearing_sensors.append((label, mbs.AddSensor(ut.SensorObject(
-            objectNumber=connector, outputVariableType=exu.OutputVariableType.Force,
-            storeInternal=True))))
+        z = float(mesh.nodes_z[node])
+        if _cross_coupled(bearing):
+            # Full 2x2 matrices: a RigidBodySpringDamper measures the displacement in the
+            # ground frame (rotations unsprung), f = -K d on the rotor.
+            stiffness, damping = np.zeros((6, 6)), np.zeros((6, 6))
+            stiffness[:2, :2], damping[:2, :2] = k, c
+            stiffness[2, 2], damping[2, 2] = k_axial, c_axial
+            connector = mbs.AddObject(ut.RigidBodySpringDamper(
+                markerNumbers=[mbs.AddMarker(ut.MarkerBodyRigid(
+                    bodyNumber=ground, localPosition=[0.0, 0.0, z])),
+                    mbs.AddMarker(ut.MarkerNodeRigid(nodeNumber=mesh_nodes[node]))],
+                stiffness=stiffness, damping=damping))
+        else:
+            ground_marker = mbs.AddMarker(ut.MarkerBodyPosition(
+                bodyNumber=ground, localPosition=[0.0, 0.0, z]))
+            node_marker = mbs.AddMarker(ut.MarkerNodePosition(nodeNumber=mesh_nodes[node]))
+            connector = mbs.AddObject(ut.ObjectConnectorCartesianSpringDamper(
+                markerNumbers=[ground_marker, node_marker],
+                stiffness=[k[0][0], k[1][1], k_axial], damping=[c[0][0], c[1][1], c_axial]))
+        force = (exu.OutputVariableType.ForceLocal if _cross_coupled(bearing)
+                 else exu.OutputVariableType.Force)
+        sensors = [mbs.AddSensor(ut.SensorObject(objectNumber=connector,
+                                                 outputVariableType=force,
+                                                 storeInternal=True))]
+        if bearing.amb is not None and bearing.amb.derivative_filter_time_constant > 0.0:
+            branch = _amb_filter(mbs, ut, bearing.amb, mbs.AddMarker(ut.MarkerNodePosition(
+                nodeNumber=mesh_nodes[node])), ground, z)
+            sensors.append(mbs.AddSensor(ut.SensorObject(
+                objectNumber=branch, outputVariableType=exu.OutputVariableType.Force,
+                storeInternal=True)))
+        rotor.bearing_sensors.append((label, *sensors))
 
     # Drive: joint frame z = global z at the ground and = the node's local x (shaft axis).
     stiffness, damping = drive_constants(rotor.polar_inertia, options)
@@ -391,8 +608,11 @@ def build_multibody(
 
 
 def _rotor_mass(model: RotorModel) -> float:
-    return sum(s.material.rho * s.area * s.length for s in model.shaft) + sum(
-        d.mass for d in model.disks)
+    """Mass of the whole rotor (kg): shaft, disks, turbo with its disks, blade rows."""
+    sections = list(model.shaft) + (list(model.turbo.sections) if model.turbo else [])
+    disks = list(model.disks) + (list(model.turbo.disks) if model.turbo else [])
+    return (sum(s.material.rho * s.area * s.length for s in sections)
+            + sum(d.mass for d in disks) + sum(row.mass for row in model.blade_rows))
 
 
 # ------------------------------------------------------------------ FFRF shaft

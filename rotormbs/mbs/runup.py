@@ -68,6 +68,8 @@ class RunupResult:
     node_x: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
     node_y: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
     shaft: str = "beam"
+    blade_labels: tuple[str, ...] = ()
+    blade_tip_deflection: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
 
     @property
     def end_time(self) -> float:
@@ -91,6 +93,20 @@ class RunupResult:
                         "speed_rpm": float(self.speed[i] * 30.0 / math.pi)})
         return out
 
+    def blade_peaks(self) -> list[dict]:
+        """Largest flap deflection of each recorded blade tip (relative to its root, along
+        the shaft axis), with the time and speed where it occurred."""
+        out = []
+        for k, label in enumerate(self.blade_labels):
+            if not len(self.time):
+                continue
+            i = int(np.argmax(np.abs(self.blade_tip_deflection[:, k])))
+            out.append({"blade_row": label,
+                        "tip_deflection_m": float(self.blade_tip_deflection[i, k]),
+                        "time_s": float(self.time[i]), "speed_rad_s": float(self.speed[i]),
+                        "speed_rpm": float(self.speed[i] * 30.0 / math.pi)})
+        return out
+
     def summary(self) -> dict:
         steps_per_s = self.steps / self.wall_time if self.wall_time > 0 else float("nan")
         return {
@@ -107,6 +123,7 @@ class RunupResult:
             "complete": self.complete,
             "message": self.message,
             "peaks": self.peaks(),
+            "blade_tip_peaks": self.blade_peaks(),
         }
 
 
@@ -248,9 +265,15 @@ def _collect(rotor: MultibodyRotor, profile, step, wall, complete, message) -> R
     n = min(len(c) for c in columns) if columns else 0
     speed_data = mbs.GetSensorStoredData(rotor.speed_sensor)
     n = min(n, len(speed_data))
-    forces = [mbs.GetSensorStoredData(s) for _, s in rotor.bearing_sensors]
+    # a bearing's force may come from several connectors (an AMB's filter branch)
+    forces = [sum(mbs.GetSensorStoredData(s) for s in sensors) for _, *sensors in
+              rotor.bearing_sensors]
     if forces:
         n = min(n, *(len(f) for f in forces))
+    blades = [(mbs.GetSensorStoredData(root), mbs.GetSensorStoredData(tip))
+              for _, root, tip in rotor.blade_sensors]
+    if blades:
+        n = min(n, *(min(len(r), len(t)) for r, t in blades))
     time_s = columns[0][:n, 0] if columns else np.zeros(0)
     x = np.column_stack([c[:n, 1] for c in columns]) if columns else np.zeros((n, 0))
     y = np.column_stack([c[:n, 2] for c in columns]) if columns else np.zeros((n, 0))
@@ -258,10 +281,13 @@ def _collect(rotor: MultibodyRotor, profile, step, wall, complete, message) -> R
     fy = np.column_stack([f[:n, 2] for f in forces]) if forces else np.zeros((n, 0))
     result = RunupResult(
         model_name=rotor.model.name, profile=profile, time=time_s, speed=speed_data[:n, 3],
-        stations=stations, x=x, y=y, bearing_labels=tuple(label for label, _ in
+        stations=stations, x=x, y=y, bearing_labels=tuple(label for label, *_ in
                                                          rotor.bearing_sensors),
         bearing_force_x=fx, bearing_force_y=fy, steps=max(n - 1, 0), wall_time=wall,
-        step=step, complete=complete, message=message, shaft=rotor.shaft)
+        step=step, complete=complete, message=message, shaft=rotor.shaft,
+        blade_labels=tuple(label for label, *_ in rotor.blade_sensors),
+        blade_tip_deflection=(np.column_stack([t[:n, 3] - r[:n, 3] for r, t in blades])
+                              if blades else np.zeros((n, 0))))
     if rotor.node_sensors:
         data = [mbs.GetSensorStoredData(s) for s in rotor.node_sensors]
         m = min(len(d) for d in data)
@@ -318,6 +344,8 @@ def write_runup(result: RunupResult, out_dir, model_path: str = "",
         "x_m": result.x, "y_m": result.y,
         "bearing_force_x_N": result.bearing_force_x, "bearing_force_y_N": result.bearing_force_y,
         "bearing_labels": np.array(result.bearing_labels, dtype=str),
+        "blade_tip_deflection_m": result.blade_tip_deflection,
+        "blade_labels": np.array(result.blade_labels, dtype=str),
     }
 
     def save_npz(path):
@@ -329,8 +357,10 @@ def write_runup(result: RunupResult, out_dir, model_path: str = "",
     header += [f"x_{z:g}m_m" for z in result.stations] + [f"y_{z:g}m_m" for z in result.stations]
     header += [f"Fx_{b}_N" for b in result.bearing_labels]
     header += [f"Fy_{b}_N" for b in result.bearing_labels]
+    header += [f"tip_{b}_m" for b in result.blade_labels]
     table = np.column_stack([result.time, result.speed * 30 / math.pi, result.x, result.y,
-                             result.bearing_force_x, result.bearing_force_y])
+                             result.bearing_force_x, result.bearing_force_y,
+                             result.blade_tip_deflection.reshape(len(result.time), -1)])
 
     def save_csv(path):
         np.savetxt(path, table, delimiter=",", header=",".join(h.replace(",", ";")

@@ -1,0 +1,83 @@
+"""The turbomolecular-pump rotor as a multibody system: turbo body, bolted joint, blade rows
+as geometrically exact beams clamped to the turbo, AMBs with a filtered derivative."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import rotormbs
+from rotormbs.mbs.rotor import joint_connector_stiffness
+from rotormbs.profiles import SpeedProfile
+from rotormbs.validate import conservative
+
+PUMP = Path(__file__).resolve().parents[1] / "models" / "mstmp.toml"
+
+
+@pytest.fixture(scope="module")
+def pump():
+    return rotormbs.load_model(PUMP)
+
+
+def test_joint_axial_and_torsional_stiffness_from_the_contact_springs(pump):
+    """The axial (k_f A) and torsional (k_q J) terms the multibody joint adds, against a
+    polar quadrature of the energy of the same springs (uniform separation, unit twist);
+    lateral and tilt terms are the linear model's k_p and k_c."""
+    joint = pump.joints[0]
+    nodes, weights = np.polynomial.legendre.leggauss(8)
+    r_i, r_o = joint.inner_radius, joint.outer_radius
+    radii = 0.5 * (r_o - r_i) * nodes + 0.5 * (r_o + r_i)
+    area_weights = 0.5 * (r_o - r_i) * weights * radii * 2 * np.pi  # dA integrated in angle
+    axial = joint.k_f * np.sum(area_weights)                 # u_z = 1 everywhere
+    torsion = joint.k_q * np.sum(area_weights * radii**2)    # |u_t| = rho for a unit twist
+    stiffness = joint_connector_stiffness(joint)
+    k_eb = joint.stiffness_matrix
+    np.testing.assert_allclose(np.diag(stiffness),
+                               [axial, k_eb[0, 0], k_eb[1, 1], torsion, k_eb[2, 2], k_eb[3, 3]],
+                               rtol=1e-12)
+    assert np.count_nonzero(stiffness - np.diag(np.diag(stiffness))) == 0
+
+
+@pytest.mark.exudyn
+def test_pump_standstill_frequencies_match_linear_model(pump):
+    """Undamped frequencies at rest of the whole pump rotor (AMBs as their position
+    stiffness): rigid-body pairs, first bending, the four blade-row coupled pairs, the
+    thrust-disk pair and the turbo rocking on its joint (18 modes, 55 Hz to 1.64 kHz). The multibody
+    model (Timoshenko shaft and turbo as geometrically exact beams, blade groups as
+    geometrically exact beams clamped at the turbo, bolted joint as a 6x6 spring) matches
+    the linear model (multi-blade coordinates, K_Eb) within 0.5 % (measured -0.003 to
+    +0.17 %: the blades' two-node elements are slightly stiff)."""
+    from rotormbs.mbs.rotor import build_multibody
+
+    linear = rotormbs.modal(conservative(pump), 0.0, 24).natural_frequency_rad_s
+    linear = linear[linear < 2 * np.pi * 1700.0]
+    rotor = build_multibody(pump, SpeedProfile(kind="ramp", final_speed=0.0, ramp_time=1.0))
+    rotor.mbs.Assemble()
+    values, _ = rotor.mbs.ComputeODE2Eigenvalues(computeComplexEigenvalues=False,
+                                                 useAbsoluteValues=True)
+    multibody = np.sqrt(np.abs(values))
+    nearest = np.array([multibody[np.argmin(np.abs(multibody - w))] for w in linear])
+    assert len(linear) == 18
+    np.testing.assert_allclose(nearest, linear, rtol=5e-3)
+
+
+@pytest.mark.exudyn
+def test_pump_runup_records_blade_tips_and_amb_forces(tmp_path, pump):
+    """A short pump run-up through the CLI writes a blade tip deflection per row (summary,
+    NPZ and CSV) and both AMB forces."""
+    from rotormbs.cli import main
+
+    out = tmp_path / "pump"
+    code = main(["runup", str(PUMP), "--profile", "ramp", "--to-rpm", "3000",
+                 "--duration", "0.004", "--step", "5e-5", "--quiet",
+                 "--out", str(out)])
+    assert code == 0
+    summary = json.loads((out / "runup.json").read_text())
+    assert [p["blade_row"] for p in summary["blade_tip_peaks"]] == [
+        row.name for row in pump.blade_rows]
+    data = np.load(out / "runup.npz")
+    assert data["blade_tip_deflection_m"].shape == (len(data["time_s"]), 4)
+    header = (out / "runup.csv").read_text().splitlines()[0].split(",")
+    assert "tip_blade row 1_m" in header
+    assert data["bearing_force_x_N"].shape[1] == 2
