@@ -4,7 +4,8 @@ side with ROSS's linear Newmark time response of the same rotor at the same step
     python benchmarks/bench_runup.py [--duration 2] [--ross-python PATH] [--no-ross]
 
 Cases: the Friswell 5.9.1 run-up model (``models/friswell_runup.toml``, 0 -> 4000 rpm,
-through the first critical speeds) and the Jeffcott rotor. Both rotormbs and ROSS integrate
+through the first critical speeds), the Jeffcott rotor, and the pump rotor
+(``models/mstmp.toml``, 0 -> 36,000 rpm; rotormbs only). Both rotormbs and ROSS integrate
 the same time span with the same step (1/40 revolution at top speed); ROSS gets the
 unbalance as an applied rotating force (with the angular-acceleration term), rotormbs has
 it as an eccentric mass. Prints steps/s, real-time factor (simulated / wall time), their
@@ -57,6 +58,8 @@ def main() -> None:
     parser.add_argument("--duration", type=float, default=2.0, help="simulated time (s)")
     parser.add_argument("--ross-python", default=None)
     parser.add_argument("--no-ross", action="store_true")
+    parser.add_argument("--pump-duration", type=float, default=0.5,
+                        help="simulated time of the pump run-up (s)")
     args = parser.parse_args()
     ross_python = None if args.no_ross else find_ross_python(args.ross_python)
     print(f"ROSS: {ross_python or 'not found (side-by-side skipped)'}")
@@ -85,8 +88,29 @@ def main() -> None:
                       f"real-time factor {args.duration / ross['time_response_seconds']:.3f}, "
                       f"peak orbit {ross['time_response_peak_radius_m']:.3e} m")
                 print(f"  rotormbs / ROSS steps per second: {rate / ross_rate:.2f}")
-    print("\nPump model run-up: not benchmarked yet (the multibody model has no blade rows "
-          "or turbo body).")
+    pump_run(args.pump_duration)
+
+
+def pump_run(duration: float) -> None:
+    """The pump rotor (``models/mstmp.toml``: shaft, bolted turbo, 4 x 8 blade beams, two
+    filtered AMBs) from rest to the rated 36,000 rpm. ROSS has no turbo joint, blade rows
+    or filtered AMBs, so there is no side-by-side run. Measured with Exudyn's timers
+    (docs/notes/pump_multibody.md): about 4.4 full-Newton iterations per step at speed, 43 % of the
+    time in the sparse factorisation and 36 % in the Jacobian."""
+    model = rotormbs.load_model(ROOT / "models" / "mstmp.toml")
+    top = rotormbs.rpm_to_rad_s(36000.0)
+    profile = SpeedProfile(kind="ramp", final_speed=top, ramp_time=duration)
+    step = 2 * math.pi / top / 40
+    result = simulate_runup(model, profile, duration, IntegratorSettings(step=step),
+                            progress=False)
+    rate = result.steps / result.wall_time
+    print(f"\nPump rotor: 0 -> 36000 rpm in {duration:g} s, step {step:.3g} s")
+    peak = max(p["amplitude_m"] for p in result.peaks())
+    print(f"  rotormbs (Exudyn, GE beams, blades clamped to the turbo): {result.steps} "
+          f"steps, {rate:7.1f} steps/s, real-time factor {duration / result.wall_time:.4f}, "
+          f"peak orbit {peak:.3e} m" + ("" if result.complete else
+                                         f"  (INCOMPLETE: {result.message})"))
+    print("  ROSS: no side-by-side run (no turbo joint, blade rows or filtered AMBs there)")
 
 
 if __name__ == "__main__":

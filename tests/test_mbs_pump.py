@@ -81,3 +81,28 @@ def test_pump_runup_records_blade_tips_and_amb_forces(tmp_path, pump):
     header = (out / "runup.csv").read_text().splitlines()[0].split(",")
     assert "tip_blade row 1_m" in header
     assert data["bearing_force_x_N"].shape[1] == 2
+
+
+@pytest.mark.exudyn
+def test_blade_groups_add_no_unbalance(pump):
+    """The pump without its unbalances, started at the rated 36,000 rpm: 32 blade beams
+    (eight groups per row at exact angles, started in their centrifugally stretched state)
+    and the coaxial turbo must not whirl by themselves. Over 200 steps (4.8 revolutions)
+    the largest orbit stays below 1e-3 of the orbit the model's
+    G 2.5 unbalance gives in steady state at that speed (linear model, 1e-6 m); measured
+    about 5e-11 m."""
+    import dataclasses
+
+    from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
+
+    speed = rotormbs.rpm_to_rad_s(36000.0)
+    balanced = dataclasses.replace(pump, unbalances=())
+    profile = SpeedProfile(kind="ramp", final_speed=speed, start_speed=speed, ramp_time=1e-9)
+    result = simulate_runup(balanced, profile, 200 * 4e-5, IntegratorSettings(step=4e-5),
+                            progress=False)
+    assert result.complete
+    k = int(np.argmin(np.abs(result.stations - 0.41)))
+    steady = rotormbs.unbalance_response(pump, [speed], 0.41)
+    reference = max(abs(steady.x[0]), abs(steady.y[0]))
+    assert np.max(result.orbit_radius[:, k]) < 1e-3 * reference
+    assert np.max(result.orbit_radius) < 1e-3 * reference

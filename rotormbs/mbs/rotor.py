@@ -12,7 +12,29 @@ nodes; the beam's local x axis is the shaft axis z.
   unbalance is a consequence of the spin, not an applied rotating force); where no disk is
   at the position, a small rigid body of mass ``m e / r`` at the shaft's outer radius r;
 - the beam's nonlinear strain measure gives geometric stiffening by itself; the linear
-  model's gyroscopic, shear and rotary-inertia effects come from the beam's 3-D kinematics.
+  model's gyroscopic, shear and rotary-inertia effects come from the beam's 3-D kinematics;
+- a turbo body: a second chain of beams coaxial with the shaft, on its own nodes, with its
+  own rigid disks; each bolted joint is an ``ObjectConnectorRigidBodySpringDamper``
+  between the shaft node (carried rigidly to the contact plane by a massless rigid body
+  when the two positions differ) and the turbo node, with the linear model's lateral and
+  tilt stiffness k_p, k_c plus the axial and torsional stiffness of the same contact bed
+  (:func:`joint_connector_stiffness`), so that the turbo is spun through the joint;
+- blade rows: one geometrically exact beam per circumferential group (the group's blades'
+  section stiffness and mass summed; every blade its own group if the row has none),
+  radial at the group's angle, flap bending along the shaft axis, lag and torsion with the
+  blade's own rectangle (:func:`blade_section`); its root node is clamped to the turbo node
+  at the root radius by a ``GenericJoint`` on all six axes. The centrifugal stiffening
+  comes from the beam's nonlinear strain: no matrix is added. Any three or more groups
+  give the linear model's one-nodal-diameter coupling with the shaft (the only blade
+  motion it keeps); the multibody model also has the other nodal-diameter patterns, which
+  at rest are the clamped blade frequencies;
+- AMBs: the PD law's stiffness k_s + k_i K_p and damping k_i K_d; with a derivative
+  filter, a spring k_i K_d / tau to a small point mass and a damper k_i K_d from it to
+  ground instead of the damping (a Maxwell element: exactly the filtered derivative,
+  :func:`_amb_filter`); current saturation is not modelled;
+- bearings with cross-coupled terms: an ``ObjectConnectorRigidBodySpringDamper`` to ground
+  with the full 2x2 stiffness and damping (displacements in the ground frame), otherwise
+  an ``ObjectConnectorCartesianSpringDamper``.
 
 ``"ffrf"``: one ``ObjectFFRFreducedOrder`` (:mod:`rotormbs.mbs.ffrf`) of a structured
 revolved Hex8 mesh of the shaft sections (:mod:`rotormbs.mbs.solid`; node planes at every
@@ -37,7 +59,8 @@ floating frame that spins with the rotor.
 
 Common to both: bearings are ``ObjectConnectorCartesianSpringDamper`` to ground with the
 model's diagonal stiffness and damping (an AMB without derivative filter contributes its
-exact PD equivalent k_s + k_i K_p, k_i K_d); rigid bearings are constraints (coordinate
+exact PD equivalent k_s + k_i K_p, k_i K_d; the FFRF shaft has no turbo, no cross-coupled
+bearings and no filtered AMBs, and says so); rigid bearings are constraints (coordinate
 constraints on the beam node; a ``GenericJoint`` on x, y of the interface for FFRF); one
 axial spring at the first bearing holds the rotor axially. Drive: a torsional
 spring-damper to ground (at the first beam node, or at the FFRF floating frame) whose
@@ -387,6 +410,23 @@ def blade_section(row, exu, scale: float = 1.0):
     return data
 
 
+def centrifugal_stretch(row, radius: float, speed: float) -> float:
+    r"""Radial displacement (m) at ``radius`` of a blade spinning steadily at ``speed``.
+
+    A uniform bar clamped at :math:`R_h` carries :math:`N(r) = \rho A\Omega^2
+    (R_t^2 - r^2)/2`, so :math:`u' = N/(EA)` and
+
+    .. math:: u(r) = \frac{\rho\Omega^2}{2E}\Big(R_t^2 (r - R_h) - \frac{r^3 - R_h^3}{3}\Big).
+
+    Blades started at speed begin in this state: an unstretched blade released at
+    36,000 rpm rings radially so hard that Newton fails (measured on the pump model).
+    """
+    material = row.material
+    return (material.rho * speed**2 / (2.0 * material.E)
+            * (row.tip_radius**2 * (radius - row.root_radius)
+               - (radius**3 - row.root_radius**3) / 3.0))
+
+
 def blade_groups(row) -> int:
     """Number of beams a row is modelled with: its groups (every blade if none)."""
     return row.groups or row.blades
@@ -413,9 +453,11 @@ def _add_blade_row(mbs, exu, ut, row, turbo_node: int, options, initial_speed: f
         nodes = []
         for k in range(n_elements + 1):
             r = row.root_radius + k * h
-            velocity = initial_speed * r * frame[:, 1]
+            stretch = centrifugal_stretch(row, r, initial_speed)
+            velocity = initial_speed * (r + stretch) * frame[:, 1]
             nodes.append(mbs.AddNode(ut.NodeRigidBodyEP(
                 referenceCoordinates=list(r * radial + [0.0, 0.0, row.position]) + euler0,
+                initialCoordinates=list(stretch * radial) + [0.0] * 4,
                 initialVelocities=list(velocity) + euler_rate)))
         for k in range(n_elements):
             mbs.AddObject(ut.ObjectBeamGeometricallyExact(

@@ -30,19 +30,36 @@ class IntegratorSettings:
     ``relative_tolerance`` 1e-6 and ``absolute_tolerance`` 1e-4 converge from rest without
     endless step halving; modified Newton was faster for spring-supported rotors; the sparse
     linear solver was about 20 % faster than the dense one on the Friswell beam rotor
-    (200 coordinates).
+    (200 coordinates). ``None`` for the relative tolerance and for Newton's variant means
+    :func:`newton_defaults` of the model.
     """
 
     step: float
     spectral_radius: float = 0.9
-    relative_tolerance: float = 1e-6
+    relative_tolerance: float | None = None
     absolute_tolerance: float = 1e-4
-    modified_newton: bool = True
+    modified_newton: bool | None = None
     sparse_solver: bool = True
 
     def __post_init__(self):
         if not self.step > 0:
             raise AnalysisError(f"step must be positive, got {self.step:g} s")
+
+
+def newton_defaults(model: RotorModel) -> tuple[float, bool]:
+    """Newton's relative tolerance and whether to use modified Newton, for ``model``.
+
+    Rotors without blades: 1e-6 and modified Newton (fastest, measured; 1e-8 costs 15 %
+    on the Friswell and Jeffcott run-ups for identical orbits). With blade rows: 1e-8 and
+    full Newton. The blades' axial and lag modes (10-30 kHz) under centrifugal load collect
+    the error a looser tolerance leaves: on the pump model at 36,000 rpm the orbit of the
+    balanced rotor jumped from 1e-9 m to 2e-6 m after about 80 steps with 1e-6 or 1e-7
+    and stayed at 5e-11 m over 600 steps with 1e-8; modified Newton, even at 2000 rad/s,
+    left a spurious 1.8e-6 m orbit where full Newton gave 5e-10 m.
+    """
+    if model.blade_rows:
+        return 1e-8, False
+    return 1e-6, True
 
 
 @dataclass(eq=False)
@@ -222,9 +239,14 @@ def simulate_runup(
     integration = simulation.timeIntegration
     integration.endTime = duration
     integration.numberOfSteps = max(1, int(round(duration / settings.step)))
-    integration.newton.relativeTolerance = settings.relative_tolerance
+    tolerance, modified = newton_defaults(model)
+    if settings.relative_tolerance is not None:
+        tolerance = settings.relative_tolerance
+    if settings.modified_newton is not None:
+        modified = settings.modified_newton
+    integration.newton.relativeTolerance = tolerance
     integration.newton.absoluteTolerance = settings.absolute_tolerance
-    integration.newton.useModifiedNewton = settings.modified_newton
+    integration.newton.useModifiedNewton = modified
     integration.generalizedAlpha.spectralRadius = settings.spectral_radius
     if settings.sparse_solver:
         simulation.linearSolver.solverType = exu.LinearSolverType.EigenSparse
