@@ -129,13 +129,14 @@ def test_unsupported_bearings_are_clear_errors():
                                "cxy, cyx) are not supported with shaft = 'ffrf'; use "
                                "shaft = 'beam'")
     amb = rotormbs.load_model(MODELS / "amb_rotor.toml")
-    law = dataclasses.replace(amb.bearings[0].amb, saturation_current=1.0)
+    law = dataclasses.replace(amb.bearings[0].amb, saturation_current=1.0,
+                              derivative_filter_time_constant=0.0)
     saturated = dataclasses.replace(amb, bearings=(
         dataclasses.replace(amb.bearings[0], amb=law), amb.bearings[1]))
     with pytest.raises(ModelError) as info:
-        build_multibody(saturated, profile)
+        build_multibody(saturated, profile, options=MultibodyOptions(shaft="ffrf"))
     assert str(info.value) == ("multibody model: bearing 1: AMB current saturation is not "
-                               "supported yet in the multibody model")
+                               "supported with shaft = 'ffrf'; use shaft = 'beam'")
 
 
 def _orbit_vs_linear(model, speed, station, duration, step):
@@ -238,3 +239,88 @@ def test_torque_drive_lags_a_ramp_by_acceleration_over_bandwidth():
     late = result.time > 0.4
     lag = np.mean([profile.speed(t) for t in result.time[late]] - result.speed[late])
     assert lag == pytest.approx(acceleration / (2 * np.pi * bandwidth), rel=0.05)
+
+
+def _levitated_rigid_rotor(limit):
+    """A short, thick steel shaft (first bending far above the AMB modes) on two equal
+    filtered AMBs at its ends with a saturation limit, unbalanced at mid-span: in the
+    cylindrical mode it is a point mass on twice one bearing's law."""
+    from rotormbs.model import MagneticBearingLaw, RotorModel, ShaftSection, Unbalance
+
+    amb = rotormbs.load_model(MODELS / "amb_rotor.toml")
+    law = amb.bearings[0].amb
+    law = MagneticBearingLaw(gap=law.gap, bias_current=law.bias_current,
+                             pole_area=law.pole_area, turns=law.turns, kp=law.kp, kd=law.kd,
+                             pole_angle_deg=law.pole_angle_deg,
+                             derivative_filter_time_constant=law.derivative_filter_time_constant,
+                             saturation_current=limit)
+    steel = amb.shaft[0].material
+    shaft = (ShaftSection(length=0.2, outer_diameter=0.08, material=steel, elements=4),)
+    return RotorModel(name="levitated", shaft=shaft, materials=(steel,),
+                      bearings=(Bearing(position=0.0, type="amb", amb=law),
+                                Bearing(position=0.2, type="amb", amb=law)),
+                      unbalances=(Unbalance(position=0.1, mass_eccentricity=2e-4),))
+
+
+def _point_mass_orbit(model, speed, times):
+    """x(t) of the point-mass equivalent of :func:`_levitated_rigid_rotor` (scipy LSODA)."""
+    from scipy.integrate import solve_ivp
+
+    law, section = model.bearings[0].amb, model.shaft[0]
+    unbalance = model.unbalances[0]
+    mass = (section.material.rho * section.area * section.length
+            + unbalance.mass_eccentricity / (section.outer_diameter / 2))
+    tau, limit = law.derivative_filter_time_constant, law.saturation_current
+
+    def bearings(x, u):
+        current = law.kp * x + law.kd * (x - u) / tau
+        return 2.0 * (-law.position_stiffness * x
+                      - law.current_gain * min(max(current, -limit), limit))
+
+    def rhs(t, s):
+        x, y, vx, vy, ux, uy = s
+        push = unbalance.mass_eccentricity * speed**2
+        return [vx, vy, (bearings(x, ux) + push * np.cos(speed * t)) / mass,
+                (bearings(y, uy) + push * np.sin(speed * t)) / mass,
+                (x - ux) / tau, (y - uy) / tau]
+
+    solution = solve_ivp(rhs, (0.0, times[-1]), [0.0] * 6, t_eval=times, method="LSODA",
+                         rtol=1e-10, atol=1e-14, max_step=1e-5)
+    return solution.y[0]
+
+
+def test_amb_current_saturation_matches_point_mass_reference():
+    """Current saturation: a levitated rigid rotor at its cylindrical resonance
+    (388 rad/s), whose unsaturated current command peaks at 0.72 A, limited to 0.6 A.
+    The multibody x(t) at a bearing over 0.08 s matches an independent point-mass
+    integration of the same law (scipy LSODA, tolerance 1e-10) within 2 % rms of the
+    peak (measured 0.65 %; the kink of the saturation makes the error first order in the
+    step: 12 / 10.6 / 5.2 % for 2000 / 4000 / 8000 steps at a 0.5 A limit), five times
+    closer than the unsaturated response is. With a limit far above the current the law
+    equals the Maxwell-branch implementation to 1e-6."""
+    from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
+
+    speed, duration = 388.0, 0.08
+    times = np.linspace(0.0, duration, 2001)
+    profile = SpeedProfile(kind="ramp", final_speed=speed, ramp_time=1e-6, start_speed=speed)
+    runs = {}
+    for limit in (0.6, None):
+        model = _levitated_rigid_rotor(limit)
+        result = simulate_runup(model, profile, duration,
+                                IntegratorSettings(step=duration / 2000), progress=False)
+        assert result.complete
+        k = int(np.argmin(np.abs(result.stations)))
+        runs[limit] = np.interp(times, result.time, result.x[:, k])
+    reference = _point_mass_orbit(_levitated_rigid_rotor(0.6), speed, times)
+    linear = _point_mass_orbit(_levitated_rigid_rotor(1e3), speed, times)
+    scale = np.max(np.abs(reference))
+    error = np.sqrt(np.mean((runs[0.6] - reference) ** 2)) / scale
+    effect = np.sqrt(np.mean((linear - reference) ** 2)) / scale
+    assert error < 0.02
+    assert effect > 5 * error
+    assert np.sqrt(np.mean((runs[None] - linear) ** 2)) / scale < 0.02
+    high = simulate_runup(_levitated_rigid_rotor(1e3), profile, duration,
+                          IntegratorSettings(step=duration / 2000), progress=False)
+    k = int(np.argmin(np.abs(high.stations)))
+    np.testing.assert_allclose(np.interp(times, high.time, high.x[:, k]), runs[None],
+                               rtol=0, atol=1e-6 * scale)

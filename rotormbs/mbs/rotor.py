@@ -31,7 +31,8 @@ nodes; the beam's local x axis is the shaft axis z.
 - AMBs: the PD law's stiffness k_s + k_i K_p and damping k_i K_d; with a derivative
   filter, a spring k_i K_d / tau to a small point mass and a damper k_i K_d from it to
   ground instead of the damping (a Maxwell element: exactly the filtered derivative,
-  :func:`_amb_filter`); current saturation is not modelled;
+  :func:`_amb_filter`); with a saturation current, the clipped law as a generic ODE2 force
+  with its exact Jacobian (:func:`_saturated_amb`);
 - bearings with cross-coupled terms: an ``ObjectConnectorRigidBodySpringDamper`` to ground
   with the full 2x2 stiffness and damping (displacements in the ground frame), otherwise
   an ``ObjectConnectorCartesianSpringDamper``.
@@ -60,7 +61,7 @@ floating frame that spins with the rotor.
 Common to both: bearings are ``ObjectConnectorCartesianSpringDamper`` to ground with the
 model's diagonal stiffness and damping (an AMB without derivative filter contributes its
 exact PD equivalent k_s + k_i K_p, k_i K_d; the FFRF shaft has no turbo, no cross-coupled
-bearings and no filtered AMBs, and says so); rigid bearings are constraints (coordinate
+bearings and no filtered or saturating AMBs, and says so); rigid bearings are constraints (coordinate
 constraints on the beam node; a ``GenericJoint`` on x, y of the interface for FFRF); one
 axial spring at the first bearing holds the rotor axially. Drive: a torsional
 spring-damper to ground (at the first beam node, or at the FFRF floating frame) whose
@@ -242,9 +243,9 @@ def _check_supported(model: RotorModel, shaft: str) -> None:
         if shaft == "ffrf" and law is not None and law.derivative_filter_time_constant > 0.0:
             raise ModelError(f"{where}: an AMB derivative filter is not supported with "
                              "shaft = 'ffrf'; use shaft = 'beam'")
-        if law is not None and law.saturation_current is not None:
-            raise ModelError(f"{where}: AMB current saturation is not supported yet in the "
-                             "multibody model")
+        if shaft == "ffrf" and law is not None and law.saturation_current is not None:
+            raise ModelError(f"{where}: AMB current saturation is not supported with "
+                             "shaft = 'ffrf'; use shaft = 'beam'")
 
 
 def drive_constants(polar_inertia: float, options: MultibodyOptions) -> tuple[float, float]:
@@ -500,6 +501,70 @@ def _amb_filter(mbs, ut, law, node_marker, ground, z: float) -> int:
     return branch
 
 
+def _saturated_amb(mbs, exu, ut, law, rotor_node: int, z: float) -> int:
+    r"""An AMB whose control current saturates at ``law.saturation_current``.
+
+    The force on the rotor, per axis, is :math:`f = -k_s x - k_i\,\mathrm{sat}(K_p x +
+    K_d w)`, with :math:`w = \dot x` or, with a derivative filter, :math:`w = (x - u)/	au`,
+    :math:`	au\dot u = x - u` (the filter acts on the sensor signal, before the
+    amplifier saturates). An ``ObjectGenericODE2`` over a point P joined to the rotor node
+    (a ``SphericalJoint``) and the filter point u carries the law as a force user function
+    with its exact (piecewise constant) Jacobian, so Newton converges as for a linear law;
+    the filter point obeys :math:`c\dot u = k_m (x - u)` as in :func:`_amb_filter`.
+    Returns the object; its ``Force`` output on P is the bearing force (k x convention).
+    """
+    k_s, k_i = law.position_stiffness, law.current_gain
+    kp, kd, limit = law.kp, law.kd, law.saturation_current
+    tau = law.derivative_filter_time_constant
+    filtered = tau > 0.0
+    c = k_i * kd
+    k_m = c / tau if filtered else 0.0
+    point = mbs.AddNode(ut.NodePoint(referenceCoordinates=[0.0, 0.0, z]))
+    nodes = [point]
+    masses = [1e-6] * 3
+    if filtered:
+        nodes.append(mbs.AddNode(ut.NodePoint2D(referenceCoordinates=[0.0, 0.0])))
+        masses += [1e-4 * tau * c] * 2
+    n = len(masses)
+
+    def current(q, q_t, axis):
+        x = q[axis]
+        w = (x - q[3 + axis]) / tau if filtered else q_t[axis]
+        return kp * x + kd * w
+
+    def force(mbs_, t, item, q, q_t):
+        f = np.zeros(n)
+        for axis in (0, 1):
+            f[axis] = -k_s * q[axis] - k_i * min(max(current(q, q_t, axis), -limit), limit)
+            if filtered:
+                f[3 + axis] = k_m * (q[axis] - q[3 + axis]) - c * q_t[3 + axis]
+        return f
+
+    def jacobian(mbs_, t, item, q, q_t, f_q, f_v):
+        # -d(force)/dq times f_q, -d(force)/dq_t times f_v
+        j = np.zeros((n, n))
+        for axis in (0, 1):
+            active = 1.0 if abs(current(q, q_t, axis)) < limit else 0.0
+            if filtered:
+                u = 3 + axis
+                j[axis, axis] = f_q * (k_s + k_i * active * (kp + kd / tau))
+                j[axis, u] = -f_q * k_i * active * kd / tau
+                j[u, axis] = -f_q * k_m
+                j[u, u] = f_q * k_m + f_v * c
+            else:
+                j[axis, axis] = f_q * (k_s + k_i * active * kp) + f_v * k_i * active * kd
+        return j
+
+    law_object = mbs.AddObject(ut.ObjectGenericODE2(
+        nodeNumbers=nodes, massMatrix=np.diag(masses), stiffnessMatrix=np.zeros((n, n)),
+        dampingMatrix=np.zeros((n, n)), forceUserFunction=force,
+        jacobianUserFunction=jacobian))
+    mbs.AddObject(ut.SphericalJoint(markerNumbers=[
+        mbs.AddMarker(ut.MarkerNodePosition(nodeNumber=rotor_node)),
+        mbs.AddMarker(ut.MarkerNodePosition(nodeNumber=point))]))
+    return law_object
+
+
 def _cross_coupled(bearing) -> bool:
     return any(getattr(bearing, k) != 0.0 for k in ("kxy", "kyx", "cxy", "cyx"))
 
@@ -583,6 +648,15 @@ def _build_beam(model: RotorModel, stations, options: MultibodyOptions, initial_
         c_axial = 0.0 if axial_done else 2.0 * 0.1 * math.sqrt(axial * _rotor_mass(model))
         axial_done = True
         z = float(mesh.nodes_z[node])
+        saturated = bearing.amb is not None and bearing.amb.saturation_current is not None
+        if saturated:
+            # the law (and its spring terms kxx, kyy, cxx, cyy, if any, below) by itself
+            law = bearing.amb
+            k = ((k[0][0] - law.equivalent_stiffness, 0.0),
+                 (0.0, k[1][1] - law.equivalent_stiffness))
+            if law.derivative_filter_time_constant == 0.0:
+                c = ((c[0][0] - law.equivalent_damping, 0.0),
+                     (0.0, c[1][1] - law.equivalent_damping))
         if _cross_coupled(bearing):
             # Full 2x2 matrices: a RigidBodySpringDamper measures the displacement in the
             # ground frame (rotations unsprung), f = -K d on the rotor.
@@ -606,7 +680,11 @@ def _build_beam(model: RotorModel, stations, options: MultibodyOptions, initial_
         sensors = [mbs.AddSensor(ut.SensorObject(objectNumber=connector,
                                                  outputVariableType=force,
                                                  storeInternal=True))]
-        if bearing.amb is not None and bearing.amb.derivative_filter_time_constant > 0.0:
+        if saturated:
+            sensors.append(mbs.AddSensor(ut.SensorBody(
+                bodyNumber=_saturated_amb(mbs, exu, ut, bearing.amb, mesh_nodes[node], z),
+                outputVariableType=exu.OutputVariableType.Force, storeInternal=True)))
+        elif bearing.amb is not None and bearing.amb.derivative_filter_time_constant > 0.0:
             branch = _amb_filter(mbs, ut, bearing.amb, mbs.AddMarker(ut.MarkerNodePosition(
                 nodeNumber=mesh_nodes[node])), ground, z)
             sensors.append(mbs.AddSensor(ut.SensorObject(

@@ -288,8 +288,8 @@ def _collect(rotor: MultibodyRotor, profile, step, wall, complete, message) -> R
     speed_data = mbs.GetSensorStoredData(rotor.speed_sensor)
     n = min(n, len(speed_data))
     # a bearing's force may come from several connectors (an AMB's filter branch)
-    forces = [sum(mbs.GetSensorStoredData(s) for s in sensors) for _, *sensors in
-              rotor.bearing_sensors]
+    forces = [sum(mbs.GetSensorStoredData(s)[:, :3] for s in sensors) for _, *sensors in
+              rotor.bearing_sensors]  # time, x, y
     if forces:
         n = min(n, *(len(f) for f in forces))
     blades = [(mbs.GetSensorStoredData(root), mbs.GetSensorStoredData(tip))
