@@ -64,9 +64,10 @@ exact PD equivalent k_s + k_i K_p, k_i K_d; the FFRF shaft has no turbo, no
 cross-coupled bearings and no filtered or saturating AMBs, and says so); rigid bearings
 are constraints (coordinate constraints on the beam node; a ``GenericJoint`` on x, y of
 the interface for FFRF); one axial spring at the first bearing holds the rotor axially.
-Drive: a torsional spring-damper to ground (at the first beam node, or at the FFRF floating frame) whose
-offset and velocity offset follow the prescribed speed profile (updated once per step;
-nothing runs in Python inside Newton's loop). With the default drive frequency the spin
+Drive: a torsional spring-damper to ground (at the first beam node, or at the FFRF
+floating frame) whose offset and velocity offset follow the prescribed speed profile
+(updated once per step; nothing runs in Python inside Newton's loop except a saturating
+AMB's law). With the default drive frequency the spin
 tracks the profile to about 1 rad/s peak (a brief torsional transient at the start of a
 ramp) and 1e-2 rad/s on average; a feed-forward torque J dOmega/dt changed neither
 measurably.
