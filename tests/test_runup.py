@@ -89,6 +89,14 @@ def test_runup_cli_writes_every_output(tmp_path):
     # The smooth law reaches its final speed at the end of the ramp.
     assert data["speed_rad_s"][-1] == pytest.approx(rotormbs.rpm_to_rad_s(600.0), rel=1e-2)
     assert not list(out.glob(".*"))  # no temporary files left
+    # the solution file (positions only) loads as the replay script loads it
+    import exudyn.utilities as ut
+
+    solution = ut.LoadSolutionFile(str(out / "solution.sol"), safeMode=True, verbose=False)
+    assert solution["data"].shape[0] > 100
+    assert solution["data"][-1, 0] == pytest.approx(0.3, abs=1e-3)
+    exported = solution["columnsExported"]  # ODE2, velocities, accelerations, ...
+    assert exported[0] > 0 and exported[1] == exported[2] == 0
 
 
 def test_interrupted_run_leaves_complete_files(tmp_path):

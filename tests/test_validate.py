@@ -49,15 +49,20 @@ def test_runup_peak_converges_to_critical_speed():
 
 
 @pytest.mark.slow
-def test_committed_friswell_report_regenerates(tmp_path):
-    """docs/validation/friswell_5_9_1 is reproducible: the same command gives the same
-    checks, all passing, with multibody values equal to the committed ones within 1e-6
-    relative (same code, same steps: the runs are deterministic)."""
+@pytest.mark.parametrize("name, extra", [
+    ("friswell_5_9_1", []),
+    ("jeffcott", []),
+    ("mstmp", ["--speeds-rpm", "0:36000:3"]),  # the pump rotor: about an hour
+])
+def test_committed_report_regenerates(tmp_path, name, extra):
+    """docs/validation/NAME is reproducible: the same command gives the same checks, all
+    passing, with multibody values equal to the committed ones within 1e-6 relative
+    (same code, same steps: the runs are deterministic)."""
     from rotormbs.cli import main
 
-    committed = json.loads((MODELS.parent / "docs" / "validation" / "friswell_5_9_1"
+    committed = json.loads((MODELS.parent / "docs" / "validation" / name
                             / "validation.json").read_text())
-    code = main(["validate", str(MODELS / "friswell_5_9_1.toml"), "--out", str(tmp_path)])
+    code = main(["validate", str(MODELS / f"{name}.toml"), "--out", str(tmp_path)] + extra)
     fresh = json.loads((tmp_path / "validation.json").read_text())
     assert code == 0
     assert [c["name"] for c in fresh["checks"]] == [c["name"] for c in committed["checks"]]

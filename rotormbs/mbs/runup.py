@@ -256,6 +256,10 @@ def simulate_runup(
         simulation.solution.file.binary = True
         simulation.solution.file.name = solution_file
         simulation.solution.file.writePeriod = max(settings.step, duration / 2000.0)
+        # positions only: the replay needs no more (the pump's 1.5 s run-up: 117 MB with
+        # velocities and accelerations)
+        export = simulation.solution.file.export
+        export.velocities = export.accelerations = export.algebraicCoordinates = False
     simulation.solution.sensors.writePeriod = settings.step
     simulation.show.computationTime = False
 
