@@ -12,6 +12,8 @@ Checks (each with error, tolerance and verdict):
   (:mod:`rotormbs.identify`). Identification from transients is the reliable multibody-side
   Campbell (DESIGN.md field notes: a snapshot linearisation of a spinning beam or FFRF body
   mixes frames);
+- **higher modes at the top speed** (bladed rotors): bending and blade-row modes up to three
+  times the top speed against poles identified from a short kicked transient;
 - **run-up peak vs critical speed**: constant-acceleration run-ups through the first forward
   critical speed at two dimensionless sweep rates :math:`a = \dot\Omega/\omega_c^2` (1e-3) and
   :math:`a/4`. The peak lags the steady-state peak by about :math:`c\sqrt a` (Lewis 1932;
@@ -202,6 +204,50 @@ def campbell_checks(model: RotorModel, speeds, n_modes: int = 4, tolerance: floa
                               tolerance, False)
             checks.append(check)
     return checks, diagram, overlay
+
+
+def high_mode_checks(model: RotorModel, speed: float, low: float, high: float,
+                     station: float | None = None, record: float = 0.03,
+                     tolerance: float = 0.01, options=None):
+    """Every linear mode with a damped frequency in [low, high] (rad/s) at ``speed`` against
+    the nearest pole of the same whirl identified from a kicked transient of the
+    nonlinear model (each pole matched once).
+
+    For bladed rotors these are the bending and blade-row modes, whose centrifugal
+    stiffening comes from a matrix in the linear model and from the nonlinear strain of
+    the beams in the multibody one. The pulse excites up to ``high``; the record (s) holds
+    many periods of these modes, not of the low ones, which the fit still carries as poles.
+    Returns the checks and the identified frequencies (rad/s, signed by whirl).
+    """
+    from .linear.modal import modal
+
+    station = float(station if station is not None else
+                    (model.joints[0].shaft_position if model.joints else
+                     _generic_station(model)))
+    top = 1.05 * high
+    step = min(2 * math.pi / top / 40, 2 * math.pi / max(speed, 1.0) / 40)
+    fit = identify_at_speed(model, speed, top, record, station, step, options)
+    strength = np.linalg.norm(fit.amplitudes, axis=1)
+    found = list(fit.frequency_rad_s[strength > 1e-4 * strength.max()])
+    modes = modal(model, speed, 60)
+    checks = []
+    for w, whirl, zeta in zip(modes.damped_frequency_rad_s, modes.whirl, modes.damping_ratio,
+                              strict=True):
+        if not low <= w <= high or whirl == "mixed" or zeta > 0.5:
+            continue
+        target = w if whirl == "forward" else -w
+        candidates = [f for f in found if np.sign(f) == np.sign(target)]
+        name = (f"mode at {w / (2 * math.pi):.0f} Hz ({whirl}) at "
+                f"{rad_s_to_rpm(speed):.0f} rpm")
+        if not candidates:
+            checks.append(Check(name, "damped natural frequency (rad/s)", float(w),
+                                float("nan"), float("inf"), tolerance, False))
+            continue
+        nearest = min(candidates, key=lambda f: abs(f - target))
+        found.remove(nearest)
+        checks.append(Check.relative(name, "damped natural frequency (rad/s)", w,
+                                     abs(nearest), tolerance))
+    return checks, fit.frequency_rad_s
 
 
 def frf_checks(model: RotorModel, speed: float, station: float | None = None,

@@ -106,3 +106,22 @@ def test_blade_groups_add_no_unbalance(pump):
     reference = max(abs(steady.x[0]), abs(steady.y[0]))
     assert np.max(result.orbit_radius[:, k]) < 1e-3 * reference
     assert np.max(result.orbit_radius) < 1e-3 * reference
+
+
+@pytest.mark.exudyn
+def test_bending_and_blade_row_modes_at_rated_speed_match_linear(pump):
+    """Centrifugal stiffening of the blades at 36,000 rpm, two ways: the linear model's
+    K_c matrix (multi-blade coordinates) and the geometrically exact blade beams' own
+    nonlinear strain. Every linear mode between 106 Hz and 1.8 kHz (backward and forward
+    bending, the blade-row modes, the joint rocking) against the poles identified from a
+    kicked 0.03 s transient of the multibody model: within 1 % (measured 0.004-0.2 %).
+    Without K_c the linear model's five lowest backward modes would lie at 448-697 Hz
+    instead of 572-1073 Hz, so the check sees the stiffening."""
+    import math
+
+    from rotormbs.validate import high_mode_checks
+
+    speed = rotormbs.rpm_to_rad_s(36000.0)
+    checks, _ = high_mode_checks(pump, speed, 2 * math.pi * 106.0, 3 * speed)
+    assert len(checks) == 9
+    assert all(c.passed for c in checks), [c for c in checks if not c.passed]

@@ -73,6 +73,7 @@ def _run(args) -> list[Path]:
     from ..validate import (
         campbell_checks,
         frf_checks,
+        high_mode_checks,
         report_markdown,
         runup_note,
         runup_peak_check,
@@ -105,6 +106,12 @@ def _run(args) -> list[Path]:
                      if np.ptp(speeds) > 0 else np.r_[speeds, speeds + 1.0],
                      n_modes=diagram.eigenvalues.shape[1])
     plot_overlay(dense, overlay, out / "campbell_overlay.png", f"{model.name}: Campbell")
+    if (model.blade_rows or model.turbo is not None) and max_frequency is not None:
+        # bending and blade-row modes at the top speed, above the tracked ones
+        tracked = float(np.max(diagram.damped_frequency_rad_s[: len(speeds)]))
+        high, _ = high_mode_checks(model, float(np.max(speeds)), 1.1 * tracked,
+                                   max_frequency, options=options)
+        checks += high
     frf_speed = float(speeds[-1])
     frf, frf_data = frf_checks(model, frf_speed, options=options)
     checks += frf
