@@ -262,11 +262,17 @@ def drive_constants(polar_inertia: float, options: MultibodyOptions) -> tuple[fl
     return stiffness, 2.0 * options.drive_damping_ratio * math.sqrt(stiffness * polar_inertia)
 
 
+def _rotor_parts(model: RotorModel) -> tuple[list, list]:
+    """Beam sections and rigid disks of the shaft and the turbo."""
+    turbo = model.turbo
+    return (list(model.shaft) + (list(turbo.sections) if turbo else []),
+            list(model.disks) + (list(turbo.disks) if turbo else []))
+
+
 def rotor_polar_inertia(model: RotorModel) -> float:
     """Polar moment of inertia of the whole rotor about the axis (kg m^2): shaft, disks,
     turbo with its disks, blade rows (each blade mu (R_t^3 - R_h^3) / 3)."""
-    sections = list(model.shaft) + (list(model.turbo.sections) if model.turbo else [])
-    disks = list(model.disks) + (list(model.turbo.disks) if model.turbo else [])
+    sections, disks = _rotor_parts(model)
     total = sum(s.material.rho * 2.0 * s.second_moment * s.length for s in sections)
     total += sum(d.Ip for d in disks)
     return total + sum(row.blades * row.material.rho * row.area
@@ -545,7 +551,7 @@ def _saturated_amb(mbs, exu, ut, law, rotor_node: int, z: float) -> int:
         # -d(force)/dq times f_q, -d(force)/dq_t times f_v
         j = np.zeros((n, n))
         for axis in (0, 1):
-            active = 1.0 if abs(current(q, q_t, axis)) < limit else 0.0
+            active = float(abs(current(q, q_t, axis)) < limit)
             if filtered:
                 u = 3 + axis
                 j[axis, axis] = f_q * (k_s + k_i * active * (kp + kd / tau))
@@ -730,8 +736,7 @@ def _build_beam(model: RotorModel, stations, options: MultibodyOptions, initial_
 
 def _rotor_mass(model: RotorModel) -> float:
     """Mass of the whole rotor (kg): shaft, disks, turbo with its disks, blade rows."""
-    sections = list(model.shaft) + (list(model.turbo.sections) if model.turbo else [])
-    disks = list(model.disks) + (list(model.turbo.disks) if model.turbo else [])
+    sections, disks = _rotor_parts(model)
     return (sum(s.material.rho * s.area * s.length for s in sections)
             + sum(d.mass for d in disks) + sum(row.mass for row in model.blade_rows))
 
