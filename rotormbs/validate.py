@@ -130,7 +130,7 @@ def _generic_station(model: RotorModel) -> float:
 
 
 def identify_at_speed(model: RotorModel, speed: float, top_frequency: float, record: float,
-                      station: float, step: float, options=None):
+                      station: float, step: float, options=None, progress: bool = False):
     """Kicked constant-speed transient; poles of r = x + i y (1/s), strongest first.
 
     The pulse (a quarter period of ``top_frequency`` long) excites the modes below it; every
@@ -147,7 +147,7 @@ def identify_at_speed(model: RotorModel, speed: float, top_frequency: float, rec
     model = replace(model, unbalances=())
     profile = SpeedProfile(kind="ramp", final_speed=speed, start_speed=speed, ramp_time=1e-9)
     result = simulate_runup(model, profile, record + 2 * pulse, IntegratorSettings(step=step),
-                            progress=False, setup=_kick(station, 1e-3 * mass, pulse),
+                            progress=progress, setup=_kick(station, 1e-3 * mass, pulse),
                             stations=(station,), options=options)
     _require_complete(result, "kicked transient")
     keep = result.time > 2 * pulse
@@ -160,7 +160,7 @@ def identify_at_speed(model: RotorModel, speed: float, top_frequency: float, rec
 
 def campbell_checks(model: RotorModel, speeds, n_modes: int = 4, tolerance: float = 0.01,
                     record: float | None = None, step: float | None = None, options=None,
-                    max_frequency: float | None = None):
+                    max_frequency: float | None = None, progress: bool = False):
     """Linear Campbell vs identified whirl frequencies at each speed, for the tracked modes
     below ``max_frequency`` (rad/s) at the first speed (the first pair always)."""
     from .linear.campbell import campbell
@@ -180,7 +180,8 @@ def campbell_checks(model: RotorModel, speeds, n_modes: int = 4, tolerance: floa
     station = _generic_station(model)
     checks, overlay = [], []
     for i, speed in enumerate(speeds):
-        fit = identify_at_speed(model, float(speed), top, record, station, step, options)
+        fit = identify_at_speed(model, float(speed), top, record, station, step, options,
+                                progress)
         strength = np.linalg.norm(fit.amplitudes, axis=1)
         strong = strength > 1e-3 * strength.max()
         found = fit.frequency_rad_s[strong]
@@ -208,7 +209,7 @@ def campbell_checks(model: RotorModel, speeds, n_modes: int = 4, tolerance: floa
 
 def high_mode_checks(model: RotorModel, speed: float, low: float, high: float,
                      station: float | None = None, record: float = 0.03,
-                     tolerance: float = 0.01, options=None):
+                     tolerance: float = 0.01, options=None, progress: bool = False):
     """Every linear mode with a damped frequency in [low, high] (rad/s) at ``speed`` against
     the nearest pole of the same whirl identified from a kicked transient of the
     nonlinear model (each pole matched once).
@@ -226,7 +227,7 @@ def high_mode_checks(model: RotorModel, speed: float, low: float, high: float,
                      _generic_station(model)))
     top = 1.05 * high
     step = min(2 * math.pi / top / 40, 2 * math.pi / max(speed, 1.0) / 40)
-    fit = identify_at_speed(model, speed, top, record, station, step, options)
+    fit = identify_at_speed(model, speed, top, record, station, step, options, progress)
     strength = np.linalg.norm(fit.amplitudes, axis=1)
     found = list(fit.frequency_rad_s[strength > 1e-4 * strength.max()])
     modes = modal(model, speed, 60)
@@ -253,7 +254,7 @@ def high_mode_checks(model: RotorModel, speed: float, low: float, high: float,
 def frf_checks(model: RotorModel, speed: float, station: float | None = None,
                record: float | None = None, step: float | None = None,
                frequency_tolerance: float = 0.01, magnitude_tolerance: float = 0.10,
-               options=None):
+               options=None, progress: bool = False):
     r"""FRF x/x at a station from a kicked transient of the nonlinear model vs the linear one.
 
     The response to a half-sine force pulse and the pulse itself are both multiplied by
@@ -283,7 +284,7 @@ def frf_checks(model: RotorModel, speed: float, station: float | None = None,
                       + sum(d.mass for d in model.disks))
     profile = SpeedProfile(kind="ramp", final_speed=speed, start_speed=speed, ramp_time=1e-9)
     result = simulate_runup(replace(model, unbalances=()), profile, record,
-                            IntegratorSettings(step=step), progress=False,
+                            IntegratorSettings(step=step), progress=progress,
                             setup=_kick(station, impulse, pulse), stations=(station,),
                             options=options)
     _require_complete(result, "FRF transient")
@@ -340,7 +341,7 @@ def steady_peak_speed(model: RotorModel, station: float, low: float, high: float
 
 
 def runup_peak_check(model: RotorModel, sweep_rate: float = 1e-3, tolerance: float = 0.02,
-                     station: float | None = None, options=None):
+                     station: float | None = None, options=None, progress: bool = False):
     """Run-up peak speed (extrapolated to zero sweep rate) vs the speed of the linear
     steady-state unbalance peak, and that speed vs the first forward critical speed.
 
@@ -373,7 +374,7 @@ def runup_peak_check(model: RotorModel, sweep_rate: float = 1e-3, tolerance: flo
                                ramp_time=duration)
         result = simulate_runup(model, profile, duration,
                                 IntegratorSettings(step=2 * math.pi / stop / 60),
-                                progress=False, stations=(station,), options=options)
+                                progress=progress, stations=(station,), options=options)
         _require_complete(result, f"run-up at sweep rate {rate:.1e}")
         k = int(np.argmin(np.abs(result.stations - station)))
         peaks.append(float(result.speed[np.argmax(result.orbit_radius[:, k])]))

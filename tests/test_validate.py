@@ -25,7 +25,9 @@ def test_campbell_identified_from_transients_matches_linear():
     assert not failed, failed
 
 
-def test_validate_cli_quick(tmp_path):
+def test_validate_cli_quick(tmp_path, capsys):
+    """The quick validation passes, writes the JSON schema and the report, and says on
+    stderr which stage it is in."""
     from rotormbs.cli import main
 
     code = main(["validate", str(MODELS / "friswell_5_9_1.toml"), "--quick", "--speeds-rpm",
@@ -36,6 +38,9 @@ def test_validate_cli_quick(tmp_path):
         data["checks"][0])
     assert all(c["passed"] for c in data["checks"])
     assert (tmp_path / "report.md").read_text().startswith("# Validation: ")
+    err = capsys.readouterr().err
+    assert "validate: Campbell: kicked constant-speed transients at 1 speed" in err
+    assert "validate: FRF at 0 rpm" in err
 
 
 @pytest.mark.slow
@@ -52,6 +57,7 @@ def test_runup_peak_converges_to_critical_speed():
 @pytest.mark.parametrize("name, extra", [
     ("friswell_5_9_1", []),
     ("jeffcott", []),
+    ("mstmp", ["--speeds-rpm", "0:36000:3"]),  # about 1.5 h on 2 cores
 ])
 def test_committed_report_regenerates(tmp_path, name, extra):
     """docs/validation/NAME is reproducible: the same command gives the same checks, all

@@ -3,6 +3,8 @@ model against the Exudyn model; exit code 1 if any check fails its tolerance."""
 
 from __future__ import annotations
 
+import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -65,6 +67,22 @@ def plot_frf_overlay(data, speed, path, title):
     save_figure(figure, path)
 
 
+class _Stages:
+    """One line on stderr per validation stage, with its wall time when it ends."""
+
+    def __init__(self):
+        self.started = None
+
+    def __call__(self, text: str | None) -> None:
+        now = time.perf_counter()
+        if self.started is not None:
+            sys.stderr.write(f"validate: done in {now - self.started:.0f} s\n")
+        self.started = now
+        if text is not None:
+            sys.stderr.write(f"validate: {text}\n")
+        sys.stderr.flush()
+
+
 def _run(args) -> list[Path]:
     from ..cli import parse_range
     from ..export import write_json, write_text
@@ -94,9 +112,14 @@ def _run(args) -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
     # "Frequencies below the top speed": modes up to 3x the top speed are compared.
     max_frequency = 3.0 * float(np.max(speeds)) if np.max(speeds) > 0 else None
+    stage = _Stages()
+    stage("standstill: linear modes vs the multibody system linearised at rest")
     checks = standstill_checks(model, options=options, max_frequency=max_frequency)
+    stage(f"Campbell: kicked constant-speed transients at {len(speeds)} "
+          + ("speed" if len(speeds) == 1 else "speeds"))
     camp, diagram, overlay = campbell_checks(model, speeds, n_modes=2 if args.quick else 4,
-                                             options=options, max_frequency=max_frequency)
+                                             options=options, max_frequency=max_frequency,
+                                             progress=True)
     checks += camp
     figures = [("Campbell: linear model and identified multibody frequencies",
                 "campbell_overlay.png")]
@@ -109,20 +132,24 @@ def _run(args) -> list[Path]:
     if (model.blade_rows or model.turbo is not None) and max_frequency is not None:
         # bending and blade-row modes at the top speed, above the tracked ones
         tracked = float(np.max(diagram.damped_frequency_rad_s[: len(speeds)]))
+        stage(f"higher modes at {rad_s_to_rpm(float(np.max(speeds))):.0f} rpm: kicked transient")
         high, _ = high_mode_checks(model, float(np.max(speeds)), 1.1 * tracked,
-                                   max_frequency, options=options)
+                                   max_frequency, options=options, progress=True)
         checks += high
     frf_speed = float(speeds[-1])
-    frf, frf_data = frf_checks(model, frf_speed, options=options)
+    stage(f"FRF at {rad_s_to_rpm(frf_speed):.0f} rpm: kicked transient")
+    frf, frf_data = frf_checks(model, frf_speed, options=options, progress=True)
     checks += frf
     plot_frf_overlay(frf_data, frf_speed, out / "frf_overlay.png", f"{model.name}: FRF")
     figures.append(("FRF: linear model and multibody transient", "frf_overlay.png"))
     notes = []
     if not args.quick:
-        runup, data = runup_peak_check(model, options=options)
+        stage("run-up through the first forward critical speed at two sweep rates")
+        runup, data = runup_peak_check(model, options=options, progress=True)
         checks += runup
         if data is not None:
             notes.append(runup_note(data))
+    stage(None)
     written = [write_json(out / "validation.json", validation_dict(checks)),
                write_text(out / "report.md", report_markdown(
                    model.name, checks, figures,
