@@ -158,16 +158,23 @@ def identify_at_speed(model: RotorModel, speed: float, top_frequency: float, rec
     return matrix_pencil(signal, step, order=order)
 
 
+def campbell_diagram(model: RotorModel, speeds, n_modes: int):
+    """The linear Campbell diagram the Campbell checks compare with (a single speed gets a
+    second one 1 rad/s above it)."""
+    from .linear.campbell import campbell
+
+    speeds = np.asarray(speeds, dtype=float)
+    return campbell(model, speeds if len(speeds) > 1 else np.r_[speeds, speeds + 1.0],
+                    n_modes=n_modes)
+
+
 def campbell_checks(model: RotorModel, speeds, n_modes: int = 4, tolerance: float = 0.01,
                     record: float | None = None, step: float | None = None, options=None,
                     max_frequency: float | None = None, progress: bool = False):
     """Linear Campbell vs identified whirl frequencies at each speed, for the tracked modes
     below ``max_frequency`` (rad/s) at the first speed (the first pair always)."""
-    from .linear.campbell import campbell
-
     speeds = np.asarray(speeds, dtype=float)
-    diagram = campbell(model, speeds if len(speeds) > 1 else np.r_[speeds, speeds + 1.0],
-                       n_modes=n_modes)
+    diagram = campbell_diagram(model, speeds, n_modes)
     if max_frequency is not None:
         first = diagram.damped_frequency_rad_s[0]
         n_modes = max(2, int(np.sum(first <= max_frequency)))

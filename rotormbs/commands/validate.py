@@ -83,18 +83,54 @@ class _Stages:
         sys.stderr.flush()
 
 
+def _task(function: str, arguments: tuple, keywords: dict, progress: bool):
+    """One validation transient (a function of :mod:`rotormbs.validate` by name, so that a
+    worker process can be handed it)."""
+    from .. import validate
+
+    return getattr(validate, function)(*arguments, progress=progress, **keywords)
+
+
+def _run_tasks(tasks, jobs: int, stage) -> dict:
+    """Results by function name, each list in task order, whatever ``jobs`` is: the
+    transients are deterministic, so the report does not depend on it."""
+    results: dict = {}
+    if jobs <= 1:
+        for text, function, arguments, keywords in tasks:
+            stage(text)
+            results.setdefault(function, []).append(_task(function, arguments, keywords, True))
+        return results
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    stage(f"{len(tasks)} transients in {min(jobs, len(tasks))} worker processes")
+    done = [None] * len(tasks)
+    started = time.perf_counter()
+    # spawn, not fork: the parent has loaded Exudyn and BLAS, which are not fork-safe
+    with ProcessPoolExecutor(max_workers=jobs,
+                             mp_context=multiprocessing.get_context("spawn")) as pool:
+        futures = {pool.submit(_task, function, arguments, keywords, False): i
+                   for i, (_, function, arguments, keywords) in enumerate(tasks)}
+        for future in as_completed(futures):
+            i = futures[future]
+            done[i] = future.result()
+            sys.stderr.write(f"validate:   finished {tasks[i][0]} "
+                             f"({time.perf_counter() - started:.0f} s since start)\n")
+            sys.stderr.flush()
+    for (_, function, _, _), result in zip(tasks, done, strict=True):
+        results.setdefault(function, []).append(result)
+    return results
+
+
 def _run(args) -> list[Path]:
     from ..cli import parse_range
     from ..export import write_json, write_text
     from ..mbs.rotor import MultibodyOptions
     from ..model import load_model
     from ..validate import (
-        campbell_checks,
-        frf_checks,
-        high_mode_checks,
+        campbell_diagram,
         report_markdown,
         runup_note,
-        runup_peak_check,
         standstill_checks,
         validation_dict,
     )
@@ -115,37 +151,48 @@ def _run(args) -> list[Path]:
     stage = _Stages()
     stage("standstill: linear modes vs the multibody system linearised at rest")
     checks = standstill_checks(model, options=options, max_frequency=max_frequency)
-    stage(f"Campbell: kicked constant-speed transients at {len(speeds)} "
-          + ("speed" if len(speeds) == 1 else "speeds"))
-    camp, diagram, overlay = campbell_checks(model, speeds, n_modes=2 if args.quick else 4,
-                                             options=options, max_frequency=max_frequency,
-                                             progress=True)
+    n_modes = 2 if args.quick else 4
+    diagram = campbell_diagram(model, speeds, n_modes)
+    # The transients, longest first: each is one task, run here or in a worker process.
+    tasks = []
+    if not args.quick:
+        tasks.append(("run-up through the first forward critical speed at two sweep rates",
+                      "runup_peak_check", (model,), {"options": options}))
+    frf_speed = float(speeds[-1])
+    tasks.append((f"FRF at {rad_s_to_rpm(frf_speed):.0f} rpm: kicked transient",
+                  "frf_checks", (model, frf_speed), {"options": options}))
+    tasks.append((f"Campbell: kicked constant-speed transients at {len(speeds)} "
+                  + ("speed" if len(speeds) == 1 else "speeds"), "campbell_checks",
+                  (model, speeds), {"n_modes": n_modes, "options": options,
+                                    "max_frequency": max_frequency}))
+    if (model.blade_rows or model.turbo is not None) and max_frequency is not None:
+        # bending and blade-row modes at every speed but rest (the standstill check has
+        # them there), above the tracked ones
+        tracked = float(np.max(diagram.damped_frequency_rad_s[: len(speeds)]))
+        for speed in speeds[speeds > 0]:
+            tasks.append((f"higher modes at {rad_s_to_rpm(float(speed)):.0f} rpm: kicked "
+                          "transient", "high_mode_checks",
+                          (model, float(speed), 1.1 * tracked, max_frequency),
+                          {"options": options}))
+    results = _run_tasks(tasks, args.jobs, stage)
+    camp, _, overlay = results["campbell_checks"][0]
     checks += camp
+    for high, _ in results.get("high_mode_checks", []):
+        checks += high
+    frf, frf_data = results["frf_checks"][0]
+    checks += frf
     figures = [("Campbell: linear model and identified multibody frequencies",
-                "campbell_overlay.png")]
+                "campbell_overlay.png"),
+               ("FRF: linear model and multibody transient", "frf_overlay.png")]
     from ..linear.campbell import campbell
 
     dense = campbell(model, np.linspace(float(np.min(speeds)), float(np.max(speeds)), 41)
                      if np.ptp(speeds) > 0 else np.r_[speeds, speeds + 1.0],
                      n_modes=diagram.eigenvalues.shape[1])
     plot_overlay(dense, overlay, out / "campbell_overlay.png", f"{model.name}: Campbell")
-    if (model.blade_rows or model.turbo is not None) and max_frequency is not None:
-        # bending and blade-row modes at the top speed, above the tracked ones
-        tracked = float(np.max(diagram.damped_frequency_rad_s[: len(speeds)]))
-        stage(f"higher modes at {rad_s_to_rpm(float(np.max(speeds))):.0f} rpm: kicked transient")
-        high, _ = high_mode_checks(model, float(np.max(speeds)), 1.1 * tracked,
-                                   max_frequency, options=options, progress=True)
-        checks += high
-    frf_speed = float(speeds[-1])
-    stage(f"FRF at {rad_s_to_rpm(frf_speed):.0f} rpm: kicked transient")
-    frf, frf_data = frf_checks(model, frf_speed, options=options, progress=True)
-    checks += frf
     plot_frf_overlay(frf_data, frf_speed, out / "frf_overlay.png", f"{model.name}: FRF")
-    figures.append(("FRF: linear model and multibody transient", "frf_overlay.png"))
     notes = []
-    if not args.quick:
-        stage("run-up through the first forward critical speed at two sweep rates")
-        runup, data = runup_peak_check(model, options=options, progress=True)
+    for runup, data in results.get("runup_peak_check", []):
         checks += runup
         if data is not None:
             notes.append(runup_note(data))
@@ -164,6 +211,18 @@ def _run(args) -> list[Path]:
     return written
 
 
+def _positive_int(text: str) -> int:
+    import argparse
+
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive whole number, got {text!r}")
+    return value
+
+
 def register(command) -> None:
     sub = command("validate", _run, "cross-validate the linear and the multibody model")
     sub.add_argument("--speeds-rpm", default=None,
@@ -171,5 +230,8 @@ def register(command) -> None:
                           "1.5x the first natural frequency")
     sub.add_argument("--shaft", choices=("beam", "ffrf"), default="beam",
                      help="shaft formulation of the multibody model (beam)")
+    sub.add_argument("--jobs", type=_positive_int, default=1,
+                     help="worker processes for the transients (1); the results do not "
+                          "depend on it")
     sub.add_argument("--quick", action="store_true",
                      help="two speeds, two modes, no run-up check")
