@@ -23,6 +23,9 @@ class IdentifiedPoles:
 
     poles: np.ndarray
     amplitudes: np.ndarray
+    #: rms over the samples of the fit's residual (norm over the channels): the level below
+    #: which a pole's amplitude is not resolved from what the fit leaves unexplained
+    residual: float = 0.0
 
     @property
     def frequency_rad_s(self) -> np.ndarray:
@@ -66,4 +69,7 @@ def matrix_pencil(signal: np.ndarray, dt: float, order: int,
     amplitudes, *_ = np.linalg.lstsq(basis, data, rcond=None)
     strength = np.linalg.norm(amplitudes, axis=1)
     order_idx = np.argsort(-strength)
-    return IdentifiedPoles(poles=poles[order_idx], amplitudes=amplitudes[order_idx])
+    misfit = data - basis @ amplitudes
+    residual = float(np.sqrt(np.mean(np.sum(np.abs(misfit) ** 2, axis=1))))
+    return IdentifiedPoles(poles=poles[order_idx], amplitudes=amplitudes[order_idx],
+                           residual=residual)

@@ -235,27 +235,44 @@ def high_mode_checks(model: RotorModel, speed: float, low: float, high: float,
     top = 1.05 * high
     step = min(2 * math.pi / top / 40, 2 * math.pi / max(speed, 1.0) / 40)
     fit = identify_at_speed(model, speed, top, record, station, step, options, progress)
+    # A weakly observed blade-row mode can be 1e-4 of the AMB modes' amplitude and still be
+    # resolved: keep every pole well above the fit's residual (spurious poles of the fit
+    # lie below it).
     strength = np.linalg.norm(fit.amplitudes, axis=1)
-    found = list(fit.frequency_rad_s[strength > 1e-4 * strength.max()])
+    found = fit.frequency_rad_s[strength > 10.0 * fit.residual]
     modes = modal(model, speed, 60)
+    targets = [(w, whirl) for w, whirl, zeta in zip(
+        modes.damped_frequency_rad_s, modes.whirl, modes.damping_ratio, strict=True)
+        if low <= w <= high and whirl != "mixed" and zeta <= 0.5]
+    matched = _match_poles([w if whirl == "forward" else -w for w, whirl in targets], found)
     checks = []
-    for w, whirl, zeta in zip(modes.damped_frequency_rad_s, modes.whirl, modes.damping_ratio,
-                              strict=True):
-        if not low <= w <= high or whirl == "mixed" or zeta > 0.5:
-            continue
-        target = w if whirl == "forward" else -w
-        candidates = [f for f in found if np.sign(f) == np.sign(target)]
+    for (w, whirl), pole in zip(targets, matched, strict=True):
         name = (f"mode at {w / (2 * math.pi):.0f} Hz ({whirl}) at "
                 f"{rad_s_to_rpm(speed):.0f} rpm")
-        if not candidates:
+        if pole is None:
             checks.append(Check(name, "damped natural frequency (rad/s)", float(w),
                                 float("nan"), float("inf"), tolerance, False))
-            continue
-        nearest = min(candidates, key=lambda f: abs(f - target))
-        found.remove(nearest)
-        checks.append(Check.relative(name, "damped natural frequency (rad/s)", w,
-                                     abs(nearest), tolerance))
+        else:
+            checks.append(Check.relative(name, "damped natural frequency (rad/s)", w,
+                                         abs(pole), tolerance))
     return checks, fit.frequency_rad_s
+
+
+def _match_poles(targets, found) -> list:
+    """Each signed target frequency paired with one identified pole of the same sign, the
+    closest pairs (relative distance) first, each pole used once; None where none is left.
+
+    Closest-first keeps one missing pole from shifting every later mode onto its
+    neighbour's pole, as matching the modes in frequency order would.
+    """
+    pairs = sorted((abs(f - t) / abs(t), i, j) for i, t in enumerate(targets)
+                   for j, f in enumerate(found) if np.sign(f) == np.sign(t))
+    matched, used = [None] * len(targets), set()
+    for _, i, j in pairs:
+        if matched[i] is None and j not in used:
+            matched[i] = float(found[j])
+            used.add(j)
+    return matched
 
 
 def frf_checks(model: RotorModel, speed: float, station: float | None = None,

@@ -41,6 +41,11 @@ def test_validate_cli_quick(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "validate: Campbell: kicked constant-speed transients at 1 speed" in err
     assert "validate: FRF at 0 rpm" in err
+    # the same transients in two worker processes give the same checks, bit for bit
+    assert main(["validate", str(MODELS / "friswell_5_9_1.toml"), "--quick", "--speeds-rpm",
+                 "0", "--out", str(tmp_path / "jobs"), "--jobs", "2"]) == 0
+    assert json.loads((tmp_path / "jobs" / "validation.json").read_text()) == data
+    assert "2 transients in 2 worker processes" in capsys.readouterr().err
 
 
 @pytest.mark.slow
@@ -57,7 +62,7 @@ def test_runup_peak_converges_to_critical_speed():
 @pytest.mark.parametrize("name, extra", [
     ("friswell_5_9_1", []),
     ("jeffcott", []),
-    ("mstmp", ["--speeds-rpm", "0:36000:3"]),  # about 1.5 h on 2 cores
+    ("mstmp", ["--speeds-rpm", "0:36000:3", "--jobs", "2"]),  # about 1 h on 2 cores
 ])
 def test_committed_report_regenerates(tmp_path, name, extra):
     """docs/validation/NAME is reproducible: the same command gives the same checks, all
