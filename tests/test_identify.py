@@ -35,3 +35,29 @@ def test_noise_and_two_channels():
 def test_too_short():
     with pytest.raises(ValueError, match="too few"):
         matrix_pencil(np.ones(5), 1e-3, order=3)
+
+
+def test_residual_separates_weak_real_poles_from_spurious_ones():
+    """Two strong modes and one 1e-5 as strong, plus white noise of rms 1e-9 (of the strong
+    amplitude), fitted with 6 spare poles: the fit's residual is the noise level, the weak
+    mode stands 100x above it and the spare poles lie below it."""
+    rng = np.random.default_rng(3)
+    dt = 1e-4
+    t = np.arange(3000) * dt
+    poles = np.array([-2 + 1j * 400.0, -3 - 1j * 500.0, -1 - 1j * 5000.0])
+    clean = np.exp(np.outer(t, poles)) @ np.array([1.0, 0.8, 1e-5])
+    noise = 1e-9 * (rng.standard_normal(len(t)) + 1j * rng.standard_normal(len(t)))
+    fit = matrix_pencil(clean + noise / np.sqrt(2), dt, order=9)
+    assert fit.residual == pytest.approx(1e-9, rel=0.2)
+    strength = np.linalg.norm(fit.amplitudes, axis=1)
+    kept = fit.frequency_rad_s[strength > 10 * fit.residual]
+    np.testing.assert_allclose(np.sort(kept), np.sort(poles.imag), rtol=1e-4)
+
+
+def test_match_poles_closest_pairs_first():
+    """A missing pole costs one mode, not every mode above it: frequency-order matching
+    would hand the 100 rad/s mode the 110.1 pole and the 110 mode the 130.2 pole."""
+    from rotormbs.validate import _match_poles
+
+    found = np.array([110.1, 130.2, -120.0])
+    assert _match_poles([100.0, 110.0, 130.0, -120.5], found) == [None, 110.1, 130.2, -120.0]
