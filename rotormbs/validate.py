@@ -12,8 +12,9 @@ Checks (each with error, tolerance and verdict):
   (:mod:`rotormbs.identify`). Identification from transients is the reliable multibody-side
   Campbell (DESIGN.md field notes: a snapshot linearisation of a spinning beam or FFRF body
   mixes frames);
-- **higher modes at the top speed** (bladed rotors): bending and blade-row modes up to three
-  times the top speed against poles identified from a short kicked transient;
+- **higher modes at speed** (bladed rotors, every speed above rest): bending and blade-row
+  modes up to three times the top speed against poles identified from a short kicked
+  transient, every pole above the fit's residual taken, closest pairs matched first;
 - **run-up peak vs critical speed**: constant-acceleration run-ups through the first forward
   critical speed at two dimensionless sweep rates :math:`a = \dot\Omega/\omega_c^2` (1e-3) and
   :math:`a/4`. The peak lags the steady-state peak by about :math:`c\sqrt a` (Lewis 1932;
