@@ -62,7 +62,7 @@ def test_runup_peak_converges_to_critical_speed():
 @pytest.mark.parametrize("name, extra", [
     ("friswell_5_9_1", []),
     ("jeffcott", []),
-    ("mstmp", ["--speeds-rpm", "0:36000:3", "--jobs", "2"]),  # about 1 h on 2 cores
+    ("mstmp", ["--speeds-rpm", "0:36000:3", "--jobs", "2"]),  # 68 min on 2 cores
 ])
 def test_committed_report_regenerates(tmp_path, name, extra):
     """docs/validation/NAME is reproducible: the same command gives the same checks, all
