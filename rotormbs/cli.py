@@ -105,7 +105,7 @@ def _out_dir(args) -> Path:
     return out
 
 
-def _modes_count(value: str) -> int:
+def positive_count(value: str) -> int:
     try:
         count = int(value)
     except ValueError:
@@ -236,11 +236,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     sub = command("modal", _cmd_modal, "natural frequencies, damping and whirl at a speed")
     sub.add_argument("--speed-rpm", required=True, help="rotor speed (rpm)")
-    sub.add_argument("--modes", type=_modes_count, default=8, help="number of modes (8)")
+    sub.add_argument("--modes", type=positive_count, default=8, help="number of modes (8)")
 
     sub = command("campbell", _cmd_campbell, "Campbell diagram and critical speeds")
     sub.add_argument("--speeds-rpm", required=True, help="START:STOP:N (rpm)")
-    sub.add_argument("--modes", type=_modes_count, default=8, help="tracked modes (8)")
+    sub.add_argument("--modes", type=positive_count, default=8, help="tracked modes (8)")
     sub.add_argument("--orders", default="1", help="excitation orders, e.g. 1,2 (1)")
 
     sub = command("frf", _cmd_frf, "frequency response between two stations")

@@ -79,3 +79,16 @@ def test_committed_report_regenerates(tmp_path, name, extra):
     for new, old in zip(fresh["checks"], committed["checks"], strict=True):
         assert new["passed"]
         assert new["multibody"] == pytest.approx(old["multibody"], rel=1e-6)
+
+
+def test_validate_jobs_must_be_a_positive_count(tmp_path, capsys):
+    """--jobs 0 ends with exit code 2 and one line naming the flag and the value got."""
+    from rotormbs.cli import main
+
+    with pytest.raises(SystemExit) as info:
+        main(["validate", str(MODELS / "jeffcott.toml"), "--out", str(tmp_path),
+              "--jobs", "0"])
+    assert info.value.code == 2
+    assert capsys.readouterr().err == (
+        "rotormbs validate: error: argument --jobs: expected a whole number >= 1, got '0'\n")
+    assert not (tmp_path / "validation.json").exists()

@@ -211,26 +211,16 @@ def _run(args) -> list[Path]:
     return written
 
 
-def _positive_int(text: str) -> int:
-    import argparse
-
-    try:
-        value = int(text)
-    except ValueError:
-        value = 0
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected a positive whole number, got {text!r}")
-    return value
-
-
 def register(command) -> None:
+    from ..cli import positive_count
+
     sub = command("validate", _run, "cross-validate the linear and the multibody model")
     sub.add_argument("--speeds-rpm", default=None,
                      help="START:STOP:N speeds for the Campbell check (rpm); default 0 to "
                           "1.5x the first natural frequency")
     sub.add_argument("--shaft", choices=("beam", "ffrf"), default="beam",
                      help="shaft formulation of the multibody model (beam)")
-    sub.add_argument("--jobs", type=_positive_int, default=1,
+    sub.add_argument("--jobs", type=positive_count, default=1,
                      help="worker processes for the transients (1); the results do not "
                           "depend on it")
     sub.add_argument("--quick", action="store_true",
