@@ -374,6 +374,13 @@ def _sorted_stations(model: RotorModel, stations) -> tuple[list[float], list[flo
     return shaft_extra, turbo_extra
 
 
+def model_mesh(model: RotorModel, stations: Iterable = ()) -> ModelMesh:
+    """The beam meshes of the shaft and the turbo, with nodes at every item of the model
+    and at ``stations`` (shaft positions in m, ``(body, position)`` tuples or
+    ``"body@position"`` strings): the nodes both the linear and the multibody model use."""
+    return _body_meshes(model, *_sorted_stations(model, list(stations)))
+
+
 def assemble(
     model: RotorModel, stations: Iterable = (), beam_theory: str = "timoshenko"
 ) -> LinearSystem:
@@ -398,8 +405,7 @@ def assemble(
         raise AnalysisError(
             f"beam_theory must be one of {', '.join(BEAM_THEORIES)}, got {beam_theory!r}"
         )
-    shaft_extra, turbo_extra = _sorted_stations(model, list(stations))
-    bodies = _body_meshes(model, shaft_extra, turbo_extra)
+    bodies = model_mesh(model, stations)
     mesh = bodies.bodies[0].mesh
     n_nodal = DOFS_PER_NODE * bodies.n_nodes
     rows = [multiblade_row_matrices(row) for row in model.blade_rows]
