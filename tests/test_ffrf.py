@@ -1,7 +1,7 @@
 """Tests of the flexible FFRF shaft body (rotormbs.mbs.ffrf) against the full 3-D mesh.
 
 Every reference here is an independent path: scipy eigensolutions or linear solves of the
-full mesh (assembled by rotormbs.mbs.solid), never Exudyn.
+full mesh (assembled by rotormbs.solid), never Exudyn.
 """
 
 import math
@@ -13,7 +13,7 @@ import pytest
 import scipy.sparse as sp
 import scipy.sparse.linalg as sla
 
-from rotormbs.mbs.solid import (
+from rotormbs.solid import (
     SolidMaterial,
     assemble_solid,
     nodes_in_plane,
@@ -29,7 +29,7 @@ UNBALANCE_PLANE = 0.5
 
 
 def test_import_rotormbs_does_not_import_exudyn():
-    code = ("import sys, rotormbs, rotormbs.mbs, rotormbs.mbs.solid; "
+    code = ("import sys, rotormbs, rotormbs.mbs, rotormbs.solid; "
             "sys.exit(1 if 'exudyn' in sys.modules else 0)")
     assert subprocess.run([sys.executable, "-c", code], check=False).returncode == 0
 

@@ -1,4 +1,4 @@
-"""Tests of the revolved Hex8 mesh and its mass and stiffness (rotormbs.mbs.solid)."""
+"""Tests of the revolved Hex8 mesh and its mass and stiffness (rotormbs.solid)."""
 
 import math
 
@@ -8,7 +8,7 @@ import scipy.sparse.linalg as sla
 from scipy.optimize import brentq
 
 from rotormbs.errors import ModelError
-from rotormbs.mbs.solid import (
+from rotormbs.solid import (
     SolidMaterial,
     assemble_solid,
     nodes_in_plane,

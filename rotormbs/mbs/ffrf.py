@@ -33,7 +33,7 @@ import scipy.sparse as sp
 from exudyn.FEM import FEMinterface, HCBstaticModeSelection, ObjectFFRFreducedOrderInterface
 
 from rotormbs.errors import ModelError
-from rotormbs.mbs.solid import (
+from rotormbs.solid import (
     RevolvedMesh,
     SolidMatrices,
     nodes_in_plane,

@@ -27,7 +27,7 @@ from rotormbs.mbs.ffrf import (
     integrator_settings,
     reduce_shaft,
 )
-from rotormbs.mbs.solid import SolidMaterial, assemble_solid, revolved_hex_mesh
+from rotormbs.solid import SolidMaterial, assemble_solid, revolved_hex_mesh
 
 STEEL = SolidMaterial(youngs_modulus=2.1e11, poissons_ratio=0.3, density=7850.0)
 BEARING_PLANES = (0.1, 0.9)

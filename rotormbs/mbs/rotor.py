@@ -761,7 +761,7 @@ def _disk_points(disk, offset_xy) -> tuple[np.ndarray, np.ndarray]:
 
 def _innermost_ring(mesh, z: float) -> float:
     """Nominal radius (m) of the smallest ring with nodes in the plane at ``z``."""
-    from .solid import nodes_in_plane
+    from ..solid import nodes_in_plane
 
     rings = mesh.node_ring[nodes_in_plane(mesh, z)]
     return float(mesh.ring_radii[rings[rings >= 0].min()])
@@ -783,8 +783,8 @@ def _build_ffrf(model: RotorModel, stations, options: MultibodyOptions, initial_
                 node_sensors: bool) -> MultibodyRotor:
     """The FFRF shaft variant of :func:`build_multibody` (see the module docstring)."""
     exu, ut = _exudyn()
+    from ..solid import SolidMaterial, assemble_solid, revolved_hex_mesh, rim_node_subset
     from . import ffrf
-    from .solid import SolidMaterial, assemble_solid, revolved_hex_mesh, rim_node_subset
 
     if model.turbo is not None:
         raise ModelError("multibody model: turbo: a turbo body is not supported yet with "
