@@ -15,7 +15,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from .errors import ModelError
+from ..errors import ModelError
 
 MU_0 = 4e-7 * math.pi  # vacuum permeability (H/m)
 
@@ -512,7 +512,7 @@ class BoltedJoint:
     @property
     def stiffness_matrix(self):
         """8x8 K_Eb on [shaft node, turbo node] lateral DOF (N/m, N m/rad)."""
-        from .linear.joint import bolted_joint_stiffness
+        from ..linear.joint import bolted_joint_stiffness
 
         return bolted_joint_stiffness(self.k_f, self.k_q, self.inner_radius, self.outer_radius)
 
