@@ -181,15 +181,20 @@ class LinearSystem:
 
 def split_station(station, item: str = "station") -> tuple[str, float]:
     """A station as ``(body, z)``: a number is a shaft position (m); ``(body, z)`` and
-    ``"body@z"`` name the body (``"shaft"`` or the turbo's name)."""
+    ``"body@z"`` name the body (``"shaft"`` or the turbo's name). The command line reads
+    its station text here too."""
     if isinstance(station, str):
         body, at, text = station.rpartition("@")
         try:
-            return (body if at else "shaft"), float(text)
+            z = float(text)
+            if (at and not body) or not np.isfinite(z):
+                raise ValueError
         except ValueError:
             raise AnalysisError(
-                f"{item}: expected a position in m or BODY@POS, got {station!r}"
+                f"{item}: expected a position in m or BODY@POS (e.g. 0.5 or turbo@0.34), "
+                f"got {station!r}"
             ) from None
+        return (body if at else "shaft"), z
     if isinstance(station, tuple | list):
         try:
             body, z = station
