@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import rotormbs
+from rotormbs.linear.joint import joint_stiffness_matrix
 from rotormbs.mbs.rotor import joint_connector_stiffness
 from rotormbs.profiles import SpeedProfile
 from rotormbs.validate import conservative
@@ -32,7 +33,7 @@ def test_joint_axial_and_torsional_stiffness_from_the_contact_springs(pump):
     axial = joint.k_f * np.sum(area_weights)                 # u_z = 1 everywhere
     torsion = joint.k_q * np.sum(area_weights * radii**2)    # |u_t| = rho for a unit twist
     stiffness = joint_connector_stiffness(joint)
-    k_eb = joint.stiffness_matrix
+    k_eb = joint_stiffness_matrix(joint)
     np.testing.assert_allclose(np.diag(stiffness),
                                [axial, k_eb[0, 0], k_eb[1, 1], torsion, k_eb[2, 2], k_eb[3, 3]],
                                rtol=1e-12)

@@ -30,6 +30,7 @@ from ..model import RotorModel
 from .blade import assemble_blade, blade_root_transformation
 from .dofs import DOF_INDEX, DOF_NAMES, DOFS_PER_NODE, RX, RY, X, Y
 from .elements import BEAM_THEORIES, disk_matrices, timoshenko_element
+from .joint import joint_stiffness_matrix
 from .mesh import BeamMesh, BodyNodes, ModelMesh, mesh_beam
 
 
@@ -452,7 +453,7 @@ def assemble(
         link = _joint_transformation(joint.turbo_position - joint.shaft_position)
         dofs = np.r_[DOFS_PER_NODE * shaft_node + np.arange(4),
                      DOFS_PER_NODE * turbo_node + np.arange(4)]
-        stiff.add(dofs, link.T @ joint.stiffness_matrix @ link)
+        stiff.add(dofs, link.T @ joint_stiffness_matrix(joint) @ link)
 
     next_dof = n_nodal
     for number, (row, matrices) in enumerate(zip(model.blade_rows, rows, strict=True), 1):

@@ -60,8 +60,9 @@ Findings on the seed's printed formulas
 import numpy as np
 
 from rotormbs.errors import ModelError
+from rotormbs.model import BoltedJoint
 
-__all__ = ["bolted_joint_stiffness", "contact_annulus_stiffnesses"]
+__all__ = ["bolted_joint_stiffness", "contact_annulus_stiffnesses", "joint_stiffness_matrix"]
 
 
 def _check_positive(name: str, value: float, unit: str) -> float:
@@ -165,3 +166,23 @@ def bolted_joint_stiffness(
     )
     node_block = np.diag([lateral_stiffness, lateral_stiffness, tilt_stiffness, tilt_stiffness])
     return np.block([[node_block, -node_block], [-node_block, node_block]])
+
+
+def joint_stiffness_matrix(joint: BoltedJoint) -> np.ndarray:
+    r"""Stiffness matrix :math:`K_{Eb}` (seed eq. 3) of a model's bolted joint, 8×8.
+
+    :func:`bolted_joint_stiffness` of the joint's contact stiffnesses and annulus radii.
+
+    Parameters
+    ----------
+    joint
+        The joint; its nodes are the shaft node at ``shaft_position`` and the turbo node at
+        ``turbo_position``, both taken at the centre of the contact annulus.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(8, 8)`` matrix on ``[x_i, y_i, rx_i, ry_i, x_j, y_j, rx_j, ry_j]`` (N/m,
+        N·m/rad), shaft node :math:`i` first.
+    """
+    return bolted_joint_stiffness(joint.k_f, joint.k_q, joint.inner_radius, joint.outer_radius)

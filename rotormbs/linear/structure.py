@@ -48,7 +48,7 @@ import numpy as np
 import scipy.linalg as la
 
 from ..errors import ModelError
-from ..model import _check_keys
+from ..model.validators import _check_keys
 
 #: Number of rigid-body DOF of a rotor in the lateral model: x_O, y_O, r_x, r_y.
 RIGID_DOFS = 4
