@@ -11,10 +11,18 @@ import sys
 from importlib import import_module
 from pathlib import Path
 
-import numpy as np
-
+from .commands.arguments import (
+    output_folder,
+    parse_frequencies,
+    parse_orders,
+    parse_point,
+    parse_shaft_position,
+    parse_speed,
+    parse_speeds,
+    parse_unbalance,
+    positive_count,
+)
 from .errors import AnalysisError, ModelError
-from .units import rpm_to_rad_s
 
 EXIT_BAD_INPUT = 2
 EXIT_INCOMPLETE = 1  # a long run stopped early; its files cover what was computed
@@ -32,89 +40,6 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message}\n")
 
 
-def parse_range(text: str, flag: str, minimum_count: int = 1) -> np.ndarray:
-    """``START:STOP:N`` to N evenly spaced values (START alone: one value)."""
-    parts = text.split(":")
-    try:
-        if len(parts) == 1:
-            values = np.array([float(parts[0])])
-        elif len(parts) == 3:
-            start, stop, count = float(parts[0]), float(parts[1]), int(parts[2])
-            if count < minimum_count or count < 1:
-                raise ValueError
-            if count > 1 and not stop > start:
-                raise ValueError
-            values = np.linspace(start, stop, count)
-        else:
-            raise ValueError
-    except ValueError:
-        raise AnalysisError(
-            f"{flag}: expected START:STOP:N with STOP > START and N >= {max(minimum_count, 1)} "
-            f"(e.g. 0:10000:51), got {text!r}"
-        ) from None
-    if not np.all(np.isfinite(values)):
-        raise AnalysisError(f"{flag}: values must be finite, got {text!r}")
-    return values
-
-
-def parse_point(text: str, flag: str):
-    """``[BODY@]POS:DOF`` (position in m, DOF one of x, y, rx, ry) to (station, dof)."""
-    station, _, dof = text.rpartition(":")
-    body, at, position = station.rpartition("@")
-    try:
-        if dof not in ("x", "y", "rx", "ry") or not position or (at and not body):
-            raise ValueError
-        z = float(position)
-    except ValueError:
-        raise AnalysisError(
-            f"{flag}: expected [BODY@]POS:DOF with POS in m and DOF one of x, y, rx, ry "
-            f"(e.g. 0.5:x or turbo@0.34:x), got {text!r}"
-        ) from None
-    return ((body, z) if at else z), dof
-
-
-def parse_unbalance(text: str, flag: str):
-    """``POS:MASS_TIMES_ECC:PHASE_DEG`` to an :class:`~rotormbs.model.Unbalance`."""
-    from .model import Unbalance
-
-    parts = text.split(":")
-    try:
-        if len(parts) != 3:
-            raise ValueError
-        position, me, phase = (float(p) for p in parts)
-    except ValueError:
-        raise AnalysisError(
-            f"{flag}: expected POS:MASS_TIMES_ECC:PHASE_DEG (m, kg m, deg; e.g. 0.5:1e-4:0), "
-            f"got {text!r}"
-        ) from None
-    try:
-        return Unbalance(position=position, mass_eccentricity=me, phase_deg=phase)
-    except ModelError as err:
-        raise AnalysisError(f"{flag}: {err}") from None
-
-
-def _non_negative_speeds(values: np.ndarray, flag: str) -> np.ndarray:
-    if np.any(values < 0):
-        raise AnalysisError(f"{flag}: speeds must not be negative, got {values.min():g} rpm")
-    return values
-
-
-def _out_dir(args) -> Path:
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    return out
-
-
-def positive_count(value: str) -> int:
-    try:
-        count = int(value)
-    except ValueError:
-        count = 0
-    if count < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {value!r}")
-    return count
-
-
 def _cmd_modal(args) -> list[Path]:
     from .linear.assembly import assemble
     from .linear.modal import modal
@@ -122,12 +47,11 @@ def _cmd_modal(args) -> list[Path]:
     from .plot import plot_body_modes, plot_modes
 
     model = load_model(args.model)
-    speed = rpm_to_rad_s(_non_negative_speeds(parse_range(args.speed_rpm, "--speed-rpm"),
-                                              "--speed-rpm")[0])
+    speed = parse_speed(args.speed_rpm, "--speed-rpm")
     system = assemble(model)
     result = modal(system, speed, n_modes=args.modes)
     _warn_divergence(result.diverging_roots, args.command)
-    out = _out_dir(args)
+    out = output_folder(args)
     result.save(out / "modal.json")
     title = f"{model.name}: mode shapes at {args.speed_rpm} rpm"
     if system.bodies is None:
@@ -152,39 +76,16 @@ def _cmd_campbell(args) -> list[Path]:
     from .plot import plot_campbell_labelled
 
     model = load_model(args.model)
-    speeds = rpm_to_rad_s(_non_negative_speeds(
-        parse_range(args.speeds_rpm, "--speeds-rpm", minimum_count=2), "--speeds-rpm"))
-    orders = _orders(args.orders)
+    speeds = parse_speeds(args.speeds_rpm, "--speeds-rpm")
+    orders = parse_orders(args.orders, "--orders")
     system = assemble(model)
     result = campbell(system, speeds, n_modes=args.modes, orders=orders)
-    out = _out_dir(args)
+    out = output_folder(args)
     result.save(out / "campbell.json")
     _, labels, _ = mode_labels(system, speeds[0], args.modes)
     plot_campbell_labelled(result, labels, out / "campbell.png",
                            title=f"{model.name}: Campbell diagram")
     return [out / "campbell.json", out / "campbell.png"]
-
-
-def speed_and_frequencies(args) -> tuple[float, np.ndarray]:
-    """``--speed-rpm`` (one value, rad/s out) and ``--freq-hz`` (a grid, Hz) of a command."""
-    speed = rpm_to_rad_s(_non_negative_speeds(parse_range(args.speed_rpm, "--speed-rpm"),
-                                              "--speed-rpm")[0])
-    freqs = parse_range(args.freq_hz, "--freq-hz", minimum_count=2)
-    if np.any(freqs < 0):
-        raise AnalysisError(f"--freq-hz: frequencies must not be negative, got {args.freq_hz!r}")
-    return speed, freqs
-
-
-def _orders(text: str) -> tuple[float, ...]:
-    try:
-        orders = tuple(float(o) for o in text.split(","))
-        if not all(o > 0 for o in orders):
-            raise ValueError
-    except ValueError:
-        raise AnalysisError(
-            f"--orders: expected positive numbers separated by commas (e.g. 1,2), got {text!r}"
-        ) from None
-    return orders
 
 
 def _cmd_frf(args) -> list[Path]:
@@ -193,10 +94,11 @@ def _cmd_frf(args) -> list[Path]:
     from .plot import plot_frf
 
     model = load_model(args.model)
-    speed, freqs = speed_and_frequencies(args)
+    speed = parse_speed(args.speed_rpm, "--speed-rpm")
     result = frf(model, speed, parse_point(args.input, "--input"),
-                 parse_point(args.output, "--output"), freqs)
-    out = _out_dir(args)
+                 parse_point(args.output, "--output"),
+                 parse_frequencies(args.freq_hz, "--freq-hz"))
+    out = output_folder(args)
     result.save(out / "frf.json")
     plot_frf(result, out / "frf.png")
     return [out / "frf.json", out / "frf.png"]
@@ -208,15 +110,11 @@ def _cmd_unbalance(args) -> list[Path]:
     from .plot import plot_unbalance
 
     model = load_model(args.model)
-    speeds = rpm_to_rad_s(_non_negative_speeds(
-        parse_range(args.speeds_rpm, "--speeds-rpm", minimum_count=2), "--speeds-rpm"))
+    speeds = parse_speeds(args.speeds_rpm, "--speeds-rpm")
     unbalances = [parse_unbalance(u, "--unbalance") for u in args.unbalance] or None
-    try:
-        output = float(args.output)
-    except ValueError:
-        raise AnalysisError(f"--output: expected a position in m, got {args.output!r}") from None
+    output = parse_shaft_position(args.output, "--output")
     result = unbalance_response(model, speeds, output, unbalances)
-    out = _out_dir(args)
+    out = output_folder(args)
     result.save(out / "unbalance.json")
     plot_unbalance(result, out / "unbalance.png",
                    title=f"{model.name}: unbalance response at {output:g} m")
@@ -254,7 +152,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_argument("--unbalance", action="append", default=[],
                      help="POS:MASS_TIMES_ECC:PHASE_DEG (m, kg m, deg); repeatable; "
                           "default: the model's [[unbalance]] items")
-    sub.add_argument("--output", required=True, help="station position (m)")
+    sub.add_argument("--output", required=True, help="shaft station position (m)")
 
     for name in COMMAND_MODULES:
         import_module(f"rotormbs.commands.{name}").register(command)

@@ -8,7 +8,8 @@ import pytest
 
 import rotormbs
 from rotormbs.cli import main
-from rotormbs.errors import ModelError
+from rotormbs.commands.arguments import parse_station
+from rotormbs.errors import AnalysisError, ModelError
 
 GOOD = """
 [rotor]
@@ -157,6 +158,36 @@ def test_cli_bad_model_is_one_line_exit_2(tmp_path, capsys):
          "has none\n"),
         (["modal", "{model}", "--speed-rpm", "-100", "--out", "{out}"],
          "rotormbs modal: error: --speed-rpm: speeds must not be negative, got -100 rpm\n"),
+        (["modal", "{model}", "--speed-rpm", "0:1000:5", "--out", "{out}"],
+         "rotormbs modal: error: --speed-rpm: expected one speed >= 0 rpm, got '0:1000:5'\n"),
+        (["campbell", "{model}", "--speeds-rpm", "0:1000:5", "--orders", "1,x", "--out",
+          "{out}"],
+         "rotormbs campbell: error: --orders: expected positive numbers separated by commas "
+         "(e.g. 1,2), got '1,x'\n"),
+        (["frf", "{model}", "--speed-rpm", "0", "--input", "@0.5:x", "--output", "0.5:x",
+          "--freq-hz", "1:100:10", "--out", "{out}"],
+         "rotormbs frf: error: --input: expected [BODY@]POS:DOF with POS in m and DOF one of "
+         "x, y, rx, ry (e.g. 0.5:x or turbo@0.34:x), got '@0.5:x'\n"),
+        (["frf", "{model}", "--speed-rpm", "0", "--input", "0.5:x", "--output", "nan:x",
+          "--freq-hz", "1:100:10", "--out", "{out}"],
+         "rotormbs frf: error: --output: expected [BODY@]POS:DOF with POS in m and DOF one of "
+         "x, y, rx, ry (e.g. 0.5:x or turbo@0.34:x), got 'nan:x'\n"),
+        (["frf", "{model}", "--speed-rpm", "0", "--input", "0.5:x", "--output", "0.5:x",
+          "--freq-hz=-10:100:10", "--out", "{out}"],
+         "rotormbs frf: error: --freq-hz: frequencies must not be negative, got "
+         "'-10:100:10'\n"),
+        (["unbalance", "{model}", "--speeds-rpm", "0:1000:10", "--unbalance", "abc:1e-4:0",
+          "--output", "0.5", "--out", "{out}"],
+         "rotormbs unbalance: error: --unbalance: expected POS:MASS_TIMES_ECC:PHASE_DEG "
+         "(m, kg m, deg; e.g. 0.5:1e-4:0), got 'abc:1e-4:0'\n"),
+        (["unbalance", "{model}", "--speeds-rpm", "0:1000:10", "--unbalance", "0.5:1e-4:0",
+          "--output", "abc", "--out", "{out}"],
+         "rotormbs unbalance: error: --output: expected a shaft position in m (e.g. 0.5), "
+         "got 'abc'\n"),
+        (["unbalance", "{model}", "--speeds-rpm", "0:1000:10", "--unbalance", "0.5:1e-4:0",
+          "--output", "turbo@0.5", "--out", "{out}"],
+         "rotormbs unbalance: error: --output: expected a shaft position in m (e.g. 0.5), "
+         "got 'turbo@0.5'\n"),
     ],
 )
 def test_cli_bad_arguments(tmp_path, capsys, args, message):
@@ -165,6 +196,32 @@ def test_cli_bad_arguments(tmp_path, capsys, args, message):
     code, _, err = run_cli(args, capsys)
     assert code == 2
     assert err == message
+
+
+@pytest.mark.parametrize("text", ["abc", "@0.3", "turbo@", "inf", ""])
+def test_station_text_messages(text):
+    """One reader of ``[BODY@]POS`` for the library and the command line."""
+    with pytest.raises(AnalysisError) as info:
+        parse_station(text, "--station")
+    assert str(info.value) == ("--station: expected a position in m or BODY@POS (e.g. 0.5 or "
+                               f"turbo@0.34), got {text!r}")
+
+
+def test_station_text_values():
+    assert parse_station("0.5", "--station") == 0.5
+    assert parse_station("shaft@0.5", "--station") == 0.5
+    assert parse_station("turbo@0.34", "--station") == ("turbo", 0.34)
+
+
+def test_cli_bad_count_is_one_line(tmp_path, capsys):
+    """argparse reports the count parsers: exit code 2, one line naming the flag."""
+    with pytest.raises(SystemExit) as info:
+        main(["couple", str(tmp_path / "x.toml"), "--freq-hz", "1:10:5", "--speed-rpm", "0",
+              "--structure-modes", "-1", "--out", str(tmp_path)])
+    assert info.value.code == 2
+    assert capsys.readouterr().err == (
+        "rotormbs couple: error: argument --structure-modes: expected a whole number >= 0, "
+        "got '-1'\n")
 
 
 def test_cli_missing_flag_is_one_line(tmp_path):

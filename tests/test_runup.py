@@ -207,6 +207,14 @@ def test_amb_derivative_filter_matches_linear_response():
     (["--duration", "1", "--profile", "table"],
      "rotormbs runup: error: --table: a table profile needs --table FILE (time_s, "
      "speed_rpm)\n"),
+    (["--duration", "1", "--to-rpm", "100", "--station", "abc"],
+     "rotormbs runup: error: --station: expected a shaft position in m (e.g. 0.5), got "
+     "'abc'\n"),
+    (["--duration", "1", "--to-rpm", "100", "--station", "0.2", "--station", "turbo@0.3"],
+     "rotormbs runup: error: --station: expected a shaft position in m (e.g. 0.5), got "
+     "'turbo@0.3'\n"),
+    (["--duration", "1", "--to-rpm", "100", "--step", "0"],
+     "rotormbs runup: error: --step: expected a positive number, got '0'\n"),
 ])
 def test_runup_bad_arguments(tmp_path, capsys, args, message):
     from rotormbs.cli import main

@@ -11,28 +11,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
-
 from ..errors import AnalysisError
-from ..units import rpm_to_rad_s
+from .arguments import non_negative_count, output_folder, parse_frequencies, parse_speed
 
 
-def _count(value: str) -> int:
-    import argparse
-
-    try:
-        count = int(value)
-    except ValueError:
-        count = -1
-    if count < 0:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 0, got {value!r}")
-    return count
-
-
-def _cmd_couple(args) -> list[Path]:
+def _run(args) -> list[Path]:
     from dataclasses import replace
 
-    from ..cli import _out_dir, parse_range
     from ..linear.coupling import (
         convergence_study,
         coupling_study,
@@ -48,13 +33,8 @@ def _cmd_couple(args) -> list[Path]:
     if overrides.get("structure_modes") == 0:
         raise AnalysisError("--structure-modes: at least one structure mode is needed")
     data = replace(data, settings=replace(data.settings, **overrides))
-    speeds = parse_range(args.speed_rpm, "--speed-rpm")
-    if len(speeds) != 1 or speeds[0] < 0:
-        raise AnalysisError(f"--speed-rpm: expected one speed >= 0 rpm, got {args.speed_rpm!r}")
-    speed = float(rpm_to_rad_s(speeds[0]))
-    freqs = parse_range(args.freq_hz, "--freq-hz", minimum_count=2)
-    if np.any(freqs < 0):
-        raise AnalysisError(f"--freq-hz: frequencies must not be negative, got {args.freq_hz!r}")
+    speed = parse_speed(args.speed_rpm, "--speed-rpm")
+    freqs = parse_frequencies(args.freq_hz, "--freq-hz")
     structure, rotor = data.modes_used()
     settings = data.settings
     convergence = ()
@@ -68,7 +48,7 @@ def _cmd_couple(args) -> list[Path]:
     study = coupling_study(structure, rotor, speed, freqs, settings.member,
                            settings.force_position, settings.spin_axis, data.damping,
                            convergence, settings.spinning_disks)
-    out = _out_dir(args)
+    out = output_folder(args)
     written = [out / "couple.json"]
     study.save(written[0])
     for kind in ("interaction", "gyroscopic"):
@@ -84,11 +64,11 @@ def _cmd_couple(args) -> list[Path]:
 
 def register(command) -> None:
     """Add the ``couple`` sub-command to the command line."""
-    sub = command("couple", _cmd_couple,
+    sub = command("couple", _run,
                   "coupled structure-rotor modal synthesis: support-member load amplification")
     sub.add_argument("--freq-hz", required=True, help="START:STOP:N excitation frequencies (Hz)")
     sub.add_argument("--speed-rpm", required=True, help="shaft speed (rpm)")
-    sub.add_argument("--structure-modes", type=_count, default=None,
+    sub.add_argument("--structure-modes", type=non_negative_count, default=None,
                      help="structure modes kept (default: the model file's, else all)")
-    sub.add_argument("--rotor-modes", type=_count, default=None,
+    sub.add_argument("--rotor-modes", type=non_negative_count, default=None,
                      help="rotor free-free modes kept (default: the model file's, else all)")

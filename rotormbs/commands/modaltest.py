@@ -14,43 +14,35 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
-
-from ..errors import AnalysisError
+from .arguments import (
+    output_folder,
+    parse_frequencies,
+    parse_non_negative,
+    parse_point,
+    parse_speed,
+)
 
 
 def parse_body_point(text: str, flag: str) -> tuple:
-    """``[BODY@]POS:DOF`` to ``(position_m, dof)`` or ``(body, position_m, dof)``."""
-    from ..cli import parse_point
-
+    """``[BODY@]POS:DOF`` to ``(position_m, dof)`` or ``(body, position_m, dof)``, the
+    points of :func:`rotormbs.linear.modaltest.modal_test`."""
     station, dof = parse_point(text, flag)
     return (*station, dof) if isinstance(station, tuple) else (station, dof)
 
 
-def _loss_factor(text: str) -> float:
-    try:
-        value = float(text)
-        if not (np.isfinite(value) and value >= 0):
-            raise ValueError
-    except ValueError:
-        raise AnalysisError(
-            f"--loss-factor: expected a number >= 0 (e.g. 0.005), got {text!r}"
-        ) from None
-    return value
-
-
 def _run(args) -> list[Path]:
-    from ..cli import _out_dir, speed_and_frequencies
     from ..linear.modaltest import modal_test
     from ..model import load_model
     from ..plot import plot_modal_test
 
     model = load_model(args.model)
-    speed, freqs = speed_and_frequencies(args)
+    speed = parse_speed(args.speed_rpm, "--speed-rpm")
+    freqs = parse_frequencies(args.freq_hz, "--freq-hz")
+    loss_factor = parse_non_negative(args.loss_factor, "--loss-factor", example="0.005")
     result = modal_test(model, parse_body_point(args.input, "--input"),
                         parse_body_point(args.output, "--output"), freqs, speed_rad_s=speed,
-                        free_free=args.free_free, loss_factor=_loss_factor(args.loss_factor))
-    out = _out_dir(args)
+                        free_free=args.free_free, loss_factor=loss_factor)
+    out = output_folder(args)
     result.save(out / "modaltest.json")
     plot_modal_test(result, out / "modaltest.png",
                     title=f"{model.name}: modal test, "

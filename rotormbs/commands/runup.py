@@ -10,20 +10,11 @@ from pathlib import Path
 
 from ..errors import AnalysisError
 from ..units import rpm_to_rad_s
+from .arguments import output_folder, parse_positive, parse_shaft_position
 
 #: Values of ``--shaft`` (``rotormbs.mbs.rotor.SHAFT_FORMULATIONS``, kept here so that
 #: the parser is built without importing the multibody package).
 SHAFT_CHOICES = ("ffrf", "beam")
-
-
-def _positive(text: str, flag: str) -> float:
-    try:
-        value = float(text)
-        if not value > 0 or not math.isfinite(value):
-            raise ValueError
-    except ValueError:
-        raise AnalysisError(f"{flag}: expected a positive number, got {text!r}") from None
-    return value
 
 
 def _table(path: str) -> list[tuple[float, float]]:
@@ -51,7 +42,7 @@ def _run(args) -> list[Path]:
     from ..profiles import profile_from_cli
 
     model = load_model(args.model)
-    duration = _positive(args.duration, "--duration")
+    duration = parse_positive(args.duration, "--duration")
     if args.profile == "table":
         if not args.table:
             raise AnalysisError("--table: a table profile needs --table FILE (time_s, speed_rpm)")
@@ -59,14 +50,14 @@ def _run(args) -> list[Path]:
     else:
         if args.to_rpm is None:
             raise AnalysisError(f"--to-rpm: the {args.profile} profile needs a final speed")
-        ramp = _positive(args.ramp_time, "--ramp-time") if args.ramp_time else duration
-        profile = profile_from_cli(args.profile, rpm_to_rad_s(_positive(args.to_rpm,
-                                                                        "--to-rpm")), ramp)
+        ramp = parse_positive(args.ramp_time, "--ramp-time") if args.ramp_time else duration
+        top_speed = rpm_to_rad_s(parse_positive(args.to_rpm, "--to-rpm"))
+        profile = profile_from_cli(args.profile, top_speed, ramp)
     top_hz = max(profile.top_speed / (2 * math.pi), 1.0)
-    step = _positive(args.step, "--step") if args.step else min(1e-3, 1.0 / (40.0 * top_hz))
-    stations = tuple(float(s) for s in args.station)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    step = (parse_positive(args.step, "--step") if args.step
+            else min(1e-3, 1.0 / (40.0 * top_hz)))
+    stations = tuple(parse_shaft_position(s, "--station") for s in args.station)
+    out = output_folder(args)
     # The solver writes its solution file progressively: it goes under a temporary name and
     # is renamed only once the run has ended, complete or not.
     handle, partial = tempfile.mkstemp(prefix=".solution.", suffix=".sol", dir=out)
@@ -121,7 +112,7 @@ def register(command) -> None:
     sub.add_argument("--step", default=None,
                      help="time step (s); default 1/40 of a revolution at top speed, <= 1 ms")
     sub.add_argument("--station", action="append", default=[],
-                     help="extra axial position (m) to record; repeatable")
+                     help="extra shaft position (m) to record; repeatable")
     sub.add_argument("--drive", choices=("speed", "torque"), default="speed",
                      help="speed: prescribed speed; torque: motor torque from a proportional "
                           "speed controller (5 Hz bandwidth) following the profile")

@@ -10,7 +10,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import AnalysisError
-from ..units import rad_s_to_hz, rad_s_to_rpm, rpm_to_rad_s
+from ..units import rad_s_to_hz, rad_s_to_rpm
+from .arguments import output_folder, parse_speeds, positive_count
 
 
 class ChecksFailed(AnalysisError):
@@ -123,7 +124,6 @@ def _run_tasks(tasks, jobs: int, stage) -> dict:
 
 
 def _run(args) -> list[Path]:
-    from ..cli import parse_range
     from ..export import write_json, write_text
     from ..mbs.rotor import MultibodyOptions
     from ..model import load_model
@@ -138,14 +138,13 @@ def _run(args) -> list[Path]:
     model = load_model(args.model)
     options = MultibodyOptions(shaft=args.shaft)
     if args.speeds_rpm:
-        speeds = rpm_to_rad_s(parse_range(args.speeds_rpm, "--speeds-rpm"))
+        speeds = parse_speeds(args.speeds_rpm, "--speeds-rpm", minimum_count=1)
     else:
         from ..linear.modal import modal
 
         lowest = float(modal(model, 0.0, 1).natural_frequency_rad_s[0])
         speeds = np.linspace(0.0, 1.5 * lowest, 2 if args.quick else 3)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = output_folder(args)
     # "Frequencies below the top speed": modes up to 3x the top speed are compared.
     max_frequency = 3.0 * float(np.max(speeds)) if np.max(speeds) > 0 else None
     stage = _Stages()
@@ -212,8 +211,6 @@ def _run(args) -> list[Path]:
 
 
 def register(command) -> None:
-    from ..cli import positive_count
-
     sub = command("validate", _run, "cross-validate the linear and the multibody model")
     sub.add_argument("--speeds-rpm", default=None,
                      help="START:STOP:N speeds for the Campbell check (rpm); default 0 to "

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import AnalysisError
+from .arguments import output_folder
 
 CASES = ("geometric-stiffness",)
 
@@ -350,8 +351,7 @@ def report_markdown(command: str, checks: list[Check], kane: list[dict], blade: 
 def _run(args) -> list[Path]:
     from ..export import write_json, write_text
 
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = output_folder(args)
     command = f"rotormbs verify {args.model} --out {args.out}" + (" --quick" if args.quick
                                                                    else "")
     wall = {}
