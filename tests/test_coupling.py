@@ -275,7 +275,7 @@ force_position = 0.5
 )
 def test_structure_errors_name_file_item_and_field(tmp_path, body, message):
     from rotormbs.errors import ModelError
-    from rotormbs.linear.structure import load_structure
+    from rotormbs.linear.structure_input import load_structure
 
     path = tmp_path / "bad.toml"
     path.write_text(STRUCTURE_HEAD + body, encoding="utf-8")
