@@ -64,13 +64,13 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.linalg as la
 
-from ..errors import AnalysisError, ModelError
-from ..model import RotorModel
-from .assembly import LinearSystem, assemble
-from .dofs import DOF_INDEX, DOFS_PER_NODE, RX, RY, X, Y
-from .elements import disk_matrices
-from .structure import GROUND, RIGID_DOFS, LumpedStructure, rigid_body_rows
-from .structure_modes import StructureModes
+from ...errors import AnalysisError, ModelError
+from ...model import RotorModel
+from ..assembly import LinearSystem, assemble
+from ..dofs import DOF_INDEX, DOFS_PER_NODE, RX, RY, X, Y
+from ..elements import disk_matrices
+from ..structure import GROUND, RIGID_DOFS, LumpedStructure, rigid_body_rows
+from ..structure_modes import StructureModes
 
 SPIN_AXES = ("reference", "local")
 
@@ -798,7 +798,7 @@ class CouplingStudy:
         return json.dumps(self.to_dict(), indent=2)
 
     def save(self, path) -> None:
-        from ..export import write_json
+        from ...export import write_json
 
         write_json(path, self.to_dict())
 
@@ -849,7 +849,7 @@ def default_mode_counts(n_structure: int, n_rotor: int) -> list[tuple[int, int]]
 
 def structure_modes_for(structure: LumpedStructure, rotors: Sequence[RotorModes]):
     """Modes of a lumped structure carrying these rotors as rigid lumps."""
-    from .structure_modes import structure_modes
+    from ..structure_modes import structure_modes
 
     return structure_modes(structure, [r.rigid_mass for r in rotors],
                            [r.reference_position for r in rotors])
@@ -938,8 +938,8 @@ class CouplingInput:
 
 def load_coupling_input(path) -> CouplingInput:
     """Read a model file: the rotor (free-free) and its ``[structure]`` table."""
-    from ..model import load_model
-    from .structure_input import load_structure
+    from ...model import load_model
+    from ..structure_input import load_structure
 
     model = load_model(path)
     structure, settings = load_structure(path)
