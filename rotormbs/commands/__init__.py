@@ -1,1 +1,2 @@
-"""Sub-commands beyond the linear core; each module has ``register(command)``."""
+"""The sub-commands of ``rotormbs``, one module each with ``register(command)``; the values
+they share are parsed in :mod:`rotormbs.commands.arguments`."""

@@ -1,0 +1,44 @@
+"""``rotormbs modal MODEL --speed-rpm S [--modes N] --out DIR``: natural frequencies,
+damping and whirl at one speed; writes ``modal.json`` and ``modal.png`` (mode shapes)."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from .arguments import output_folder, parse_speed, positive_count
+
+
+def _warn_divergence(roots, command: str) -> None:
+    if len(roots):
+        print(f"rotormbs {command}: warning: {len(roots)} real eigenvalue(s) > 0 "
+              f"(largest {max(roots):.4g} 1/s): the rotor diverges statically; check the "
+              f"bearing stiffness (an AMB needs k_i*kp > |k_s|)", file=sys.stderr)
+
+
+def _run(args) -> list[Path]:
+    from ..linear.assembly import assemble
+    from ..linear.modal import modal
+    from ..model import load_model
+    from ..plot import plot_body_modes, plot_modes
+
+    model = load_model(args.model)
+    speed = parse_speed(args.speed_rpm, "--speed-rpm")
+    system = assemble(model)
+    result = modal(system, speed, n_modes=args.modes)
+    _warn_divergence(result.diverging_roots, args.command)
+    out = output_folder(args)
+    result.save(out / "modal.json")
+    title = f"{model.name}: mode shapes at {args.speed_rpm} rpm"
+    if system.bodies is None:
+        plot_modes(result, out / "modal.png", title=title)
+    else:
+        plot_body_modes(result, system.node_body, path=out / "modal.png", title=title)
+    return [out / "modal.json", out / "modal.png"]
+
+
+def register(command) -> None:
+    """Add the ``modal`` sub-command (see the module docstring)."""
+    sub = command("modal", _run, "natural frequencies, damping and whirl at a speed")
+    sub.add_argument("--speed-rpm", required=True, help="rotor speed (rpm)")
+    sub.add_argument("--modes", type=positive_count, default=8, help="number of modes (8)")
