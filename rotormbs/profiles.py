@@ -89,6 +89,23 @@ class SpeedProfile:
         phase = 2 * math.pi * t / big_t
         return w0 + (w1 - w0) / big_t * (t - big_t / (2 * math.pi) * math.sin(phase))
 
+    def acceleration(self, t: float) -> float:
+        """dOmega/dt (rad/s^2); 0 after the ramp, and the following segment's slope at a
+        table point."""
+        if self.kind == "table":
+            times, speeds = np.asarray(self.times), np.asarray(self.speeds)
+            k = int(np.searchsorted(times, t, side="right")) - 1
+            if k >= len(times) - 1:
+                return 0.0
+            k = max(k, 0)
+            return float((speeds[k + 1] - speeds[k]) / (times[k + 1] - times[k]))
+        big_t, w0, w1 = self.ramp_time, self.start_speed, self.final_speed
+        if t >= big_t:
+            return 0.0
+        if self.kind == "ramp":
+            return (w1 - w0) / big_t
+        return (w1 - w0) / big_t * (1.0 - math.cos(2.0 * math.pi * t / big_t))
+
     def angle(self, t: float) -> float:
         """theta(t) = integral of Omega from 0 (rad)."""
         if self.kind == "table":

@@ -41,3 +41,32 @@ def test_bad_profiles():
         SpeedProfile(kind="ramp", final_speed=1.0, ramp_time=0.0)
     with pytest.raises(AnalysisError, match="table times must start at 0 s and increase"):
         SpeedProfile(kind="table", times=(0.0, 2.0, 1.0), speeds=(0, 1, 2))
+
+
+@pytest.mark.parametrize("profile", [
+    SpeedProfile(kind="ramp", final_speed=400.0, ramp_time=3.0, start_speed=10.0),
+    SpeedProfile(kind="smooth", final_speed=6.0, ramp_time=15.0),
+    SpeedProfile(kind="smooth", final_speed=300.0, ramp_time=2.0, start_speed=50.0),
+    SpeedProfile(kind="table", times=(0.0, 1.0, 2.5), speeds=(0.0, 100.0, 50.0)),
+])
+def test_acceleration_is_derivative_of_speed(profile):
+    """Central differences of the speed (h = 1e-6 s) away from the kinks of ramp and table:
+    within 1e-6 of the largest acceleration; zero after the ramp."""
+    h = 1e-6
+    scale = max(abs(profile.acceleration(t)) for t in np.linspace(0.0, profile.end_of_ramp,
+                                                                    101))
+    for t in (0.3, 1.7, 2.2, 2.9, 7.5, 14.9):
+        if t >= profile.end_of_ramp:
+            continue
+        slope = (profile.speed(t + h) - profile.speed(t - h)) / (2 * h)
+        assert profile.acceleration(t) == pytest.approx(slope, abs=1e-6 * scale)
+    assert profile.acceleration(profile.end_of_ramp + 1.0) == 0.0
+
+
+def test_acceleration_at_the_ends_of_the_smooth_law():
+    """Kane, Ryan & Banerjee (1987): Omega' = (Os/T)(1 - cos(2 pi t/T)), zero at t = 0 and
+    t = T, largest 2 Os/T at t = T/2."""
+    p = SpeedProfile(kind="smooth", final_speed=6.0, ramp_time=15.0)
+    assert p.acceleration(0.0) == 0.0
+    assert p.acceleration(15.0) == 0.0
+    assert p.acceleration(7.5) == pytest.approx(2 * 6.0 / 15.0, rel=1e-15)
