@@ -363,26 +363,18 @@ def identify_frequencies(time_s: np.ndarray, signals: np.ndarray, n_frequencies:
                          pencil_fraction: float = 0.4) -> tuple[np.ndarray, np.ndarray]:
     """Frequencies (rad/s) and growth rates (1/s) of a free response: matrix pencil.
 
-    Multichannel matrix-pencil (Hua & Sarkar 1990) on uniformly sampled ``signals``
-    (n_samples x n_channels): the channels' Hankel matrices are stacked, truncated to
-    rank 2*n_frequencies by SVD, and the poles z = exp(s dt) are the eigenvalues of the
-    shifted pencil.  Exact for a sum of damped sinusoids; unlike an FFT peak it has no
-    resolution limit set by the record length.
+    Multichannel matrix pencil (:func:`rotormbs.identify.matrix_pencil`) of order
+    2*n_frequencies on uniformly sampled real ``signals`` (n_samples x n_channels): the
+    poles with positive imaginary part, ascending.  Exact for a sum of damped sinusoids;
+    unlike an FFT peak it has no resolution limit set by the record length.
     """
+    from rotormbs.identify import matrix_pencil
+
     signals = np.atleast_2d(np.asarray(signals, dtype=float).T).T
     dt = float(np.mean(np.diff(time_s)))
     if not np.allclose(np.diff(time_s), dt, rtol=1e-6, atol=1e-9):
         raise ValueError("identify_frequencies: time_s must be uniformly sampled")
-    n_samples = signals.shape[0]
-    pencil = int(pencil_fraction * n_samples)
-    blocks = [np.lib.stride_tricks.sliding_window_view(signals[:, c], pencil + 1)
-              for c in range(signals.shape[1])]
-    hankel = np.vstack(blocks)
-    _, _, vh = np.linalg.svd(hankel, full_matrices=False)
-    rank = 2 * n_frequencies
-    v = vh[:rank].T
-    poles = np.linalg.eigvals(np.linalg.pinv(v[:-1]) @ v[1:])
-    s = np.log(poles.astype(complex)) / dt
+    s = matrix_pencil(signals, dt, 2 * n_frequencies, pencil_fraction=pencil_fraction).poles
     s = s[s.imag > 0]
     order = np.argsort(s.imag)
     return s.imag[order], s.real[order]
@@ -464,6 +456,8 @@ def simulate_exudyn_gimbal(params: GimbalParameters, end_time: float = 60.0,
     import exudyn as exu
     from exudyn import itemInterface as items
 
+    from rotormbs.mbs.settings import simulation_settings
+
     gimbal_inertia = params.gimbal_inertia if params.gimbal_inertia > 0 else 1e-3
     omega_a = params.omega
     spin = float(np.linalg.norm(omega_a))
@@ -536,15 +530,11 @@ def simulate_exudyn_gimbal(params: GimbalParameters, end_time: float = 60.0,
                for s in springs]
     mbs.Assemble()
 
-    settings = exu.SimulationSettings()
-    settings.timeIntegration.numberOfSteps = int(round(end_time / step_size))
-    settings.timeIntegration.endTime = end_time
-    settings.timeIntegration.generalizedAlpha.spectralRadius = spectral_radius
-    settings.timeIntegration.newton.relativeTolerance = 1e-8
-    settings.timeIntegration.newton.absoluteTolerance = 1e-10
-    settings.timeIntegration.verboseMode = verbose
-    settings.solution.file.write = False
-    settings.solution.sensors.writePeriod = output_step
+    # Exudyn's own defaults: modified Newton, tolerances 1e-8 and 1e-10, dense solver
+    settings = simulation_settings(end_time, step_size, spectral_radius=spectral_radius,
+                                   relative_tolerance=1e-8, absolute_tolerance=1e-10,
+                                   modified_newton=True, sparse_solver=False,
+                                   sensor_period=output_step, verbose=verbose)
     start = time.perf_counter()
     if not mbs.SolveDynamic(settings):
         raise RuntimeError("simulate_exudyn_gimbal: Exudyn time integration failed")
