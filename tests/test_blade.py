@@ -7,11 +7,13 @@ import scipy.linalg
 from rotormbs.errors import ModelError
 from rotormbs.linear.blade import (
     assemble_blade,
+    blade_root_transformation,
+    bladed_row_matrices,
+)
+from rotormbs.linear.blade_elements import (
     blade_element_bending_stiffness,
     blade_element_centrifugal_stiffness,
     blade_element_mass,
-    blade_root_transformation,
-    bladed_row_matrices,
 )
 
 # Wright et al. (1982) beam as tabulated by Bir (2009): sqrt(EI/(m L^4)) = 1 1/s.
