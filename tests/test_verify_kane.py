@@ -11,11 +11,11 @@ import pytest
 
 from rotormbs.verify.kane import (
     KaneBeam,
-    SpinupProfile,
     assemble_floating_frame,
     compare_spinup_models,
     first_bending_frequency,
     floating_frame_frequencies,
+    kane_spinup,
     simulate_exudyn_spinup,
     simulate_floating_frame_spinup,
 )
@@ -77,7 +77,7 @@ def test_geometric_stiffness_gives_the_southwell_coefficient():
 def test_spinup_profile_is_consistent():
     """Spin-up law of Kane et al. (1987) (REFERENCES.md): theta' = Omega and
     Omega' = alpha (central differences, 1e-7), Omega(T) = Omega_s, theta(T) = Omega_s T/2."""
-    profile = SpinupProfile(6.0, 15.0)
+    profile = kane_spinup(6.0, 15.0)
     h = 1e-5
     for t in (0.3, 4.0, 7.5, 14.9, 16.0):
         assert (profile.angle(t + h) - profile.angle(t - h)) / (2 * h) == pytest.approx(
@@ -114,7 +114,7 @@ def test_spinup_converged(final_speed):
     Richardson-extrapolated peak agrees with the converged (c) (40 elements) within 0.5 %;
     halving h changes the peak by < 0.05 %.  (b) exceeds max|(a)| 10-fold by t = T.
     """
-    profile = SpinupProfile(final_speed)
+    profile = kane_spinup(final_speed)
     peaks = {}
     for n_elements in (20, 40):
         peaks[n_elements] = simulate_exudyn_spinup(BEAM, profile, n_elements, step_size=5e-3,

@@ -21,10 +21,10 @@ import numpy as np
 def _kane_report() -> dict:
     from rotormbs.verify.kane import (
         KaneBeam,
-        SpinupProfile,
         compare_spinup_models,
         exudyn_convergence_table,
         first_bending_frequency,
+        kane_spinup,
         simulate_floating_frame_spinup,
     )
 
@@ -37,7 +37,7 @@ def _kane_report() -> dict:
         report[f"comparison_{final_speed:g}"] = comparison
         report[f"exudyn_convergence_{final_speed:g}"] = exudyn_convergence_table(final_speed)
         report[f"linear_convergence_{final_speed:g}"] = [
-            simulate_floating_frame_spinup(beam, SpinupProfile(final_speed), n_elements,
+            simulate_floating_frame_spinup(beam, kane_spinup(final_speed), n_elements,
                                            geometric_stiffness=True,
                                            n_modes=None if n_elements <= 4 else 16).to_dict()
             for n_elements in (4, 10, 20, 40)]

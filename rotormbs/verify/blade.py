@@ -66,9 +66,9 @@ WRIGHT_TABLE: dict[int, tuple[float, float]] = {
 }
 
 #: gamma = 6..12 (rad/s): Chebyshev collocation of the strong form (tests/test_blade.py),
-#: not the printed table; (flap-1, flap-2) in rad/s.  As quoted for issue 7; the
-#: collocation with 40 points gives flap-2 lower by up to 1.7e-4 rad/s (gamma = 11: 35.5888,
-#: 12: 37.6029; 5e-6 relative), far below the 1 % target.
+#: not the printed table; (flap-1, flap-2) in rad/s.  The collocation with 40 points gives
+#: flap-2 lower by up to 1.7e-4 rad/s (gamma = 11: 35.5888, 12: 37.6029; 5e-6 relative),
+#: far below the 1 % target.
 COLLOCATION_TABLE: dict[int, tuple[float, float]] = {
     6: (7.3603, 26.8089),
     7: (8.2996, 28.3339),
@@ -224,9 +224,9 @@ def simulate_exudyn_blade(speed: float, n_elements: int = 16, step_size: float =
     """Nonlinear blade in Exudyn: spin up, hold, flap pulse, identify (rad/s).
 
     The hub is a rigid body on a ``NodeRigidBodyRxyz`` node whose six coordinates are set
-    by ``CoordinateConstraint``s, the rotation about z following the smooth spin-up law of
-    :class:`rotormbs.verify.kane.SpinupProfile` (final speed ``speed``, duration
-    ``spinup_time``) and then Omega t (an Rxyz node is safe because its motion is fully
+    by ``CoordinateConstraint``s, the rotation about z following the smooth spin-up law
+    (:class:`rotormbs.profiles.SpeedProfile` of kind ``"smooth"``, final speed ``speed``,
+    duration ``spinup_time``) and then Omega t (an Rxyz node is safe because its motion is fully
     prescribed).  The beam (:class:`WrightBlade`, ``n_elements`` GE elements on EP nodes)
     lies along x and is clamped to the hub at radius 0 by a ``GenericJoint`` on all six
     axes.  After ``settle_time`` at constant speed a half-sine force pulse along z (total
@@ -276,18 +276,16 @@ def simulate_exudyn_blade(speed: float, n_elements: int = 16, step_size: float =
     import exudyn as exu
     from exudyn import itemInterface as items
 
-    from rotormbs.verify.kane import (
-        SpinupProfile,
-        add_spinning_cantilever,
-        cantilever_settings,
-    )
+    from rotormbs.mbs.settings import simulation_settings
+    from rotormbs.profiles import SpeedProfile
+    from rotormbs.verify.kane import add_spinning_cantilever
 
     if n_elements < 2:
         raise ValueError(f"simulate_exudyn_blade: n_elements must be >= 2, got {n_elements}")
     blade = WrightBlade() if blade is None else blade
     if spinup_time is None:
         spinup_time = 10.0
-    spinup = SpinupProfile(final_speed=speed, duration=spinup_time)
+    spinup = SpeedProfile(kind="smooth", final_speed=speed, ramp_time=spinup_time)
     start_hold = spinup_time if speed > 0 else 0.0
     pulse_start = start_hold + settle_time
     record_start = pulse_start + pulse_duration
@@ -315,8 +313,12 @@ def simulate_exudyn_blade(speed: float, n_elements: int = 16, step_size: float =
                for i in recorded]
     mbs.Assemble()
 
-    settings = cantilever_settings(end_time, step_size, spectral_radius, 1e-6,
-                                   absolute_tolerance, output_step)
+    # full Newton: fewer iterations per step than modified Newton on a spinning beam
+    settings = simulation_settings(end_time, step_size, spectral_radius=spectral_radius,
+                                   relative_tolerance=1e-6,
+                                   absolute_tolerance=absolute_tolerance,
+                                   modified_newton=False, sparse_solver=True,
+                                   sensor_period=output_step)
 
     start = time.perf_counter()
     success = mbs.SolveDynamic(settings)
