@@ -1,4 +1,5 @@
-"""Tests of the flexible FFRF shaft body (rotormbs.mbs.ffrf) against the full 3-D mesh.
+"""Tests of the reduced flexible body (rotormbs.mbs.bodies.reduction) against the full 3-D
+mesh.
 
 Every reference here is an independent path: scipy eigensolutions or linear solves of the
 full mesh (assembled by rotormbs.solid), never Exudyn.
@@ -46,9 +47,10 @@ def shaft():
 @pytest.fixture(scope="module")
 def reduced(shaft):
     """HCB reduction: RBE2 interfaces on the innermost ring at the bearing planes."""
-    ffrf = pytest.importorskip("rotormbs.mbs.ffrf")
+    from rotormbs.mbs.bodies.reduction import reduce_shaft
+
     mesh, matrices = shaft
-    return ffrf.reduce_shaft(mesh, matrices, BEARING_PLANES, 12,
+    return reduce_shaft(mesh, matrices, BEARING_PLANES, 12,
                              interface_radius=float(mesh.ring_radii[0]))
 
 
@@ -58,9 +60,26 @@ def exudyn_frequencies_hz(mbs):
 
 
 def new_system():
-    exu = pytest.importorskip("exudyn")
+    import exudyn as exu
+
     container = exu.SystemContainer()
     return container, container.AddSystem()
+
+
+def spring_to_ground(mbs, body, z, stiffness, damping=0.0, node_count=4):
+    """A CartesianSpringDamper from ground to the interface at ``z`` with the same
+    stiffness (N/m) and damping (N s/m) in x, y and z (the full-mesh models' springs)."""
+    import exudyn.utilities as ut
+
+    from rotormbs.mbs.bodies.reduction import add_interface_marker
+
+    ground = mbs.AddObject(ut.ObjectGround())
+    return mbs.AddObject(ut.ObjectConnectorCartesianSpringDamper(
+        markerNumbers=[mbs.AddMarker(ut.MarkerBodyPosition(bodyNumber=ground,
+                                                           localPosition=[0.0, 0.0, z])),
+                       add_interface_marker(mbs, body, z, node_count=node_count,
+                                            rigid=False)],
+        stiffness=[stiffness] * 3, damping=[damping] * 3))
 
 
 def full_mesh_bearing_model(mesh, matrices, interface_nodes, stiffness):
@@ -79,7 +98,7 @@ def test_free_free_reduced_frequencies_match_full_mesh(shaft, reduced):
     """Free floating body (no joints): Exudyn's linearised ObjectFFRFreducedOrder vs scipy
     eigsh on the full mesh. Measured +0.015 %, +0.010 %, +0.045 % for the first three
     bending pairs with 12 eigenmodes + 6 static modes; tolerance 0.1 % for pairs 1-2."""
-    from rotormbs.mbs.ffrf import add_flexible_body
+    from rotormbs.mbs.bodies.reduction import add_flexible_body
 
     mesh, matrices = shaft
     full = sla.eigsh(matrices.stiffness, 12, matrices.mass, sigma=-10.0,
@@ -102,7 +121,7 @@ def test_bearing_supported_standstill_frequencies(shaft, reduced):
     bounce, tilt and the first two bending pairs within 1 % (measured <= 2e-4).
     Torsion about z is free in both (a zero mode).
     """
-    from rotormbs.mbs.ffrf import add_bearing_to_ground, add_flexible_body
+    from rotormbs.mbs.bodies.reduction import add_flexible_body
 
     mesh, matrices = shaft
     _, _, stiffness, mass = full_mesh_bearing_model(mesh, matrices, reduced.interface_nodes,
@@ -112,7 +131,7 @@ def test_bearing_supported_standstill_frequencies(shaft, reduced):
     _, mbs = new_system()
     body = add_flexible_body(mbs, reduced)
     for z in BEARING_PLANES:
-        add_bearing_to_ground(mbs, body, z, [BEARING_STIFFNESS] * 3)
+        spring_to_ground(mbs, body, z, BEARING_STIFFNESS)
     mbs.Assemble()
     frequencies = exudyn_frequencies_hz(mbs)
     # [torsion 0, bounce pair, axial, tilt pair, bending pair 1, bending pair 2]
@@ -126,7 +145,7 @@ def test_four_node_marker_equals_whole_ring(shaft):
     """On an RBE2 interface any node subset spanning a rigid motion moves like the whole
     interface: bearings on 4 rim nodes and on all 8 give the same frequencies (measured
     2e-8, round-off of the dense eigensolver)."""
-    from rotormbs.mbs.ffrf import add_bearing_to_ground, add_flexible_body, reduce_shaft
+    from rotormbs.mbs.bodies.reduction import add_flexible_body, reduce_shaft
 
     mesh, matrices = shaft
     whole_planes = reduce_shaft(mesh, matrices, BEARING_PLANES, 6)
@@ -135,7 +154,7 @@ def test_four_node_marker_equals_whole_ring(shaft):
         _, mbs = new_system()
         body = add_flexible_body(mbs, whole_planes)
         for z in BEARING_PLANES:
-            add_bearing_to_ground(mbs, body, z, [BEARING_STIFFNESS] * 3, node_count=node_count)
+            spring_to_ground(mbs, body, z, BEARING_STIFFNESS, node_count=node_count)
         mbs.Assemble()
         results.append(exudyn_frequencies_hz(mbs)[1:12])
     np.testing.assert_allclose(results[0], results[1], rtol=1e-6)
@@ -170,12 +189,8 @@ def test_kicked_transient_frequencies(shaft, reduced):
     import exudyn as exu
     import exudyn.itemInterface as items
 
-    from rotormbs.mbs.ffrf import (
-        add_bearing_to_ground,
-        add_flexible_body,
-        add_interface_marker,
-        integrator_settings,
-    )
+    from rotormbs.mbs.bodies.reduction import add_flexible_body, add_interface_marker
+    from rotormbs.mbs.settings import simulation_settings
 
     mesh, matrices = shaft
     _, _, stiffness, mass = full_mesh_bearing_model(mesh, matrices, reduced.interface_nodes,
@@ -185,19 +200,37 @@ def test_kicked_transient_frequencies(shaft, reduced):
     _, mbs = new_system()
     body = add_flexible_body(mbs, reduced, velocity=(0.01, 0.0, 0.0))
     for z in BEARING_PLANES:
-        add_bearing_to_ground(mbs, body, z, [BEARING_STIFFNESS] * 3)
+        spring_to_ground(mbs, body, z, BEARING_STIFFNESS)
     marker = add_interface_marker(mbs, body, UNBALANCE_PLANE, radius=RADIUS, rigid=False)
     sensor = mbs.AddSensor(items.SensorMarker(
         markerNumber=marker, outputVariableType=exu.OutputVariableType.Position,
         storeInternal=True))
     mbs.Assemble()
-    settings = integrator_settings(0.5, 1e-4, spectral_radius=1.0)
+    settings = simulation_settings(0.5, 1e-4, spectral_radius=1.0)
     mbs.SolveDynamic(settings, solverType=exu.DynamicSolverType.GeneralizedAlpha)
     data = mbs.GetSensorStoredData(sensor)
     bounce = peak_frequency_hz(data[:, 0], data[:, 1], (20.0, 150.0))
     bending = peak_frequency_hz(data[:, 0], data[:, 1], (150.0, 500.0))
     assert bounce == pytest.approx(full[1], rel=1e-2)
     assert bending == pytest.approx(full[6], rel=1e-2)
+
+
+def rim_mass(mbs, body, z, radius, mass, spin_speed):
+    """Unbalance: a point mass (kg) joined by a SphericalJoint to the first rim node of
+    radius ``radius`` (m) at plane ``z``, moving with the rim at ``spin_speed`` (rad/s) at
+    t = 0 (an unbalance outside the reduction, unlike the builder's)."""
+    import exudyn.itemInterface as items
+
+    node = int(nodes_in_plane(body.reduced.mesh, z, radius)[0])
+    position = body.reduced.mesh.nodes[node]
+    point = mbs.AddNode(items.NodePoint(
+        referenceCoordinates=list(position),
+        initialVelocities=list(np.cross([0.0, 0.0, spin_speed], position))))
+    mbs.AddObject(items.ObjectMassPoint(mass=float(mass), nodeNumber=point))
+    mbs.AddObject(items.ObjectJointSpherical(markerNumbers=[
+        mbs.AddMarker(items.MarkerSuperElementPosition(
+            bodyNumber=body.body, meshNodeNumbers=[node], weightingFactors=[1.0])),
+        mbs.AddMarker(items.MarkerNodePosition(nodeNumber=point))]))
 
 
 def rotating_frame_unbalance_orbit(mesh, matrices, interface_nodes, speed, damping,
@@ -241,14 +274,10 @@ def test_constant_spin_unbalance_orbit(shaft, reduced):
     import exudyn as exu
     import exudyn.itemInterface as items
 
-    from rotormbs.mbs.ffrf import (
-        add_bearing_to_ground,
-        add_flexible_body,
-        add_interface_marker,
-        add_spin_drive,
-        add_unbalance_mass,
-        integrator_settings,
-    )
+    from rotormbs.mbs.bodies.reduction import add_flexible_body, add_interface_marker
+    from rotormbs.mbs.drive import add_drive, follow_profile
+    from rotormbs.mbs.settings import simulation_settings
+    from rotormbs.profiles import SpeedProfile
 
     mesh, matrices = shaft
     speed, damping, unbalance = 2.0 * math.pi * 25.0, 300.0, 2e-3
@@ -258,9 +287,13 @@ def test_constant_spin_unbalance_orbit(shaft, reduced):
     body = add_flexible_body(mbs, reduced, angular_velocity=(0.0, 0.0, speed),
                              stiffness_proportional_damping=2e-5)
     for z in BEARING_PLANES:
-        add_bearing_to_ground(mbs, body, z, [BEARING_STIFFNESS] * 3, [damping] * 3)
-    drive = add_spin_drive(mbs, body, speed, stiffness=1e4, damping=10.0)
-    add_unbalance_mass(mbs, body, UNBALANCE_PLANE, RADIUS, unbalance, spin_speed=speed)
+        spring_to_ground(mbs, body, z, BEARING_STIFFNESS, damping)
+    drive = add_drive(mbs, mbs.AddObject(items.ObjectGround()),
+                      mbs.AddMarker(items.MarkerNodeRigid(nodeNumber=body.reference_node)),
+                      1e4, 10.0, speed)
+    constant = SpeedProfile(kind="ramp", final_speed=speed, start_speed=speed, ramp_time=1e-9)
+    mbs.SetPreStepUserFunction(lambda mbs, t: follow_profile(mbs, drive, constant, t) or True)
+    rim_mass(mbs, body, UNBALANCE_PLANE, RADIUS, unbalance, speed)
     marker = add_interface_marker(mbs, body, BEARING_PLANES[1], rigid=False)
     position = mbs.AddSensor(items.SensorMarker(
         markerNumber=marker, outputVariableType=exu.OutputVariableType.Position,
@@ -270,7 +303,7 @@ def test_constant_spin_unbalance_orbit(shaft, reduced):
         storeInternal=True))
     mbs.Assemble()
     end_time = 0.6
-    mbs.SolveDynamic(integrator_settings(end_time, 2.5e-4, spectral_radius=0.8),
+    mbs.SolveDynamic(simulation_settings(end_time, 2.5e-4, spectral_radius=0.8),
                      solverType=exu.DynamicSolverType.GeneralizedAlpha)
     data = mbs.GetSensorStoredData(position)
     steady = data[:, 0] > 0.4
@@ -289,7 +322,7 @@ def test_free_free_fine_mesh_within_tenth_of_percent():
     """Fine mesh (N = 16, dz = 0.02 m, 11,169 DOF), interfaces on the innermost ring at
     z = 0.1, 0.9 m, 12 eigenmodes: free-free bending pairs 1-3 vs scipy eigsh of the full
     mesh. Measured +0.016 %, +0.012 %, +0.043 %; tolerance 0.1 %."""
-    from rotormbs.mbs.ffrf import add_flexible_body, reduce_shaft
+    from rotormbs.mbs.bodies.reduction import add_flexible_body, reduce_shaft
 
     mesh = revolved_hex_mesh([(0.0, LENGTH, 0.0, RADIUS)], STEEL, axial_element_size=0.02,
                              axial_planes=BEARING_PLANES)

@@ -57,7 +57,7 @@ def test_residual_separates_weak_real_poles_from_spurious_ones():
 def test_match_poles_closest_pairs_first():
     """A missing pole costs one mode, not every mode above it: frequency-order matching
     would hand the 100 rad/s mode the 110.1 pole and the 110 mode the 130.2 pole."""
-    from rotormbs.validate import _match_poles
+    from rotormbs.validate.checks import _match_poles
 
     found = np.array([110.1, 130.2, -120.0])
     assert _match_poles([100.0, 110.0, 130.0, -120.5], found) == [None, 110.1, 130.2, -120.0]

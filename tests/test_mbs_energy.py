@@ -20,13 +20,11 @@ def _free_spin(spectral_radius):
     import exudyn as exu
     import exudyn.utilities as ut
 
-    from rotormbs.mbs.rotor import MultibodyOptions
-    from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
-    from rotormbs.validate import _kick
+    from rotormbs.mbs.options import MultibodyOptions
+    from rotormbs.mbs.runup import IntegratorSettings, LateralPulse, simulate_runup
 
     model = rotormbs.load_model(MODELS / "friswell_5_9_1.toml")
     pulse = 2e-3
-    kick = _kick(0.5, 0.5, pulse)
     built = {}
     energy_outputs = {
         "BeamGeometricallyExact3D": ("KineticEnergy", "PotentialEnergy"),
@@ -47,13 +45,12 @@ def _free_spin(spectral_radius):
                     **({"objectNumber": item} if sensor is ut.SensorObject else
                        {"bodyNumber": item}), storeInternal=True,
                     outputVariableType=getattr(exu.OutputVariableType, output))))
-        return kick(rotor)
 
     speed = 300.0
     profile = SpeedProfile(kind="ramp", final_speed=speed, start_speed=speed, ramp_time=1e-9)
     result = simulate_runup(model, profile, 0.25,
                             IntegratorSettings(step=2e-4, spectral_radius=spectral_radius),
-                            progress=False, setup=setup,
+                            progress=False, setup=setup, pulse=LateralPulse(0.5, 0.5, pulse),
                             options=MultibodyOptions(shaft="beam"))
     assert result.complete, result.message
     mbs = built["rotor"].mbs

@@ -20,15 +20,15 @@ from rotormbs.profiles import SpeedProfile
 
 pytestmark = pytest.mark.exudyn
 MODELS = Path(__file__).resolve().parents[1] / "models"
-AT_REST = SpeedProfile(kind="ramp", final_speed=0.0, ramp_time=1.0)
 #: The coarse mesh of the fast tests: N = 8 cells around, shaft length / 60 axially.
 COARSE = {"ffrf_circumferential_divisions": 8, "ffrf_axial_element_size": 1.5 / 60}
 
 
 def _ffrf_rotor(model, **options):
-    from rotormbs.mbs.rotor import MultibodyOptions, build_multibody
+    from rotormbs.mbs.options import MultibodyOptions
+    from rotormbs.mbs.system import build_multibody
 
-    return build_multibody(model, AT_REST, options=MultibodyOptions(shaft="ffrf", **options))
+    return build_multibody(model, options=MultibodyOptions(shaft="ffrf", **options))
 
 
 def _standstill_rad_s(rotor):
@@ -80,16 +80,16 @@ def test_mass_distribution_of_the_reduced_body(friswell, friswell_coarse):
     no spurious unbalance); its polar inertia exceeds the circular shaft's by the octagon's
     known excess 2.3e-3 of the shaft's share (solid.py), which carries 0.6 % of it here:
     within 1e-4 overall."""
-    from rotormbs.mbs.rotor import _rotor_mass, rotor_polar_inertia
+    from rotormbs.mbs.bodies import rotor_mass, rotor_polar_inertia
 
-    fem = friswell_coarse.flexible_body.reduced.fem
+    fem = friswell_coarse.bodies["shaft"].flexible.reduced.fem
     mass_matrix = fem.massMatrix
     positions = fem.nodes["Position"]
     n = len(positions)
     ones = [np.kron(np.ones(n), np.eye(3)[k]) for k in range(3)]
     total = ones[0] @ mass_matrix @ ones[0]
     centre = np.array([ones[k] @ mass_matrix @ positions.ravel() for k in range(3)]) / total
-    assert total == pytest.approx(_rotor_mass(friswell), rel=1e-12)
+    assert total == pytest.approx(rotor_mass(friswell), rel=1e-12)
     assert np.all(np.abs(centre[:2]) < 1e-15 * friswell.length)
     # Isotropic nodal mass blocks: sum_ij m_ij (x_i x_j + y_i y_j) is the polar inertia.
     in_plane = positions.copy()
@@ -104,7 +104,7 @@ def test_constant_speed_unbalance_matches_linear_response():
     start transient the orbit at the disk equals the linear steady unbalance response
     within 2 % (the issue's target; measured -1.3 % in x, -1.4 % in y, the amplitude
     magnifying the +0.26 % standstill frequency error by 2 / (1 - r^2) = 6.7)."""
-    from rotormbs.mbs.rotor import MultibodyOptions
+    from rotormbs.mbs.options import MultibodyOptions
     from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
 
     model = rotormbs.load_model(MODELS / "jeffcott.toml")
@@ -139,13 +139,13 @@ def test_runup_cli_with_ffrf_shaft(tmp_path):
         assert (out / name).stat().st_size > 0, name
     summary = json.loads((out / "runup.json").read_text())
     assert summary["complete"] is True and summary["shaft"] == "ffrf"
-    assert "MultibodyOptions(shaft='ffrf')" in (out / "replay.py").read_text()
+    assert "MultibodyOptions(shaft='ffrf', turbo='beam')" in (out / "replay.py").read_text()
     data = np.load(out / "runup.npz")
     assert data["x_m"].shape == (len(data["time_s"]), len(data["station_z_m"]))
 
 
 def test_unknown_shaft_formulation_is_a_clear_error():
-    from rotormbs.mbs.rotor import MultibodyOptions
+    from rotormbs.mbs.options import MultibodyOptions
 
     with pytest.raises(AnalysisError) as info:
         MultibodyOptions(shaft="solid")

@@ -9,7 +9,7 @@ import pytest
 
 import rotormbs
 from rotormbs.linear.joint import joint_stiffness_matrix
-from rotormbs.mbs.rotor import joint_connector_stiffness
+from rotormbs.mbs.connectors import joint_connector_stiffness
 from rotormbs.profiles import SpeedProfile
 from rotormbs.validate import conservative
 
@@ -32,10 +32,10 @@ def test_joint_axial_and_torsional_stiffness_from_the_contact_springs(pump):
     area_weights = 0.5 * (r_o - r_i) * weights * radii * 2 * np.pi  # dA integrated in angle
     axial = joint.k_f * np.sum(area_weights)                 # u_z = 1 everywhere
     torsion = joint.k_q * np.sum(area_weights * radii**2)    # |u_t| = rho for a unit twist
-    stiffness = joint_connector_stiffness(joint)
+    stiffness = joint_connector_stiffness(joint)  # x, y, z (axial), rx, ry, rz (torsion)
     k_eb = joint_stiffness_matrix(joint)
     np.testing.assert_allclose(np.diag(stiffness),
-                               [axial, k_eb[0, 0], k_eb[1, 1], torsion, k_eb[2, 2], k_eb[3, 3]],
+                               [k_eb[0, 0], k_eb[1, 1], axial, k_eb[2, 2], k_eb[3, 3], torsion],
                                rtol=1e-12)
     assert np.count_nonzero(stiffness - np.diag(np.diag(stiffness))) == 0
 
@@ -49,15 +49,11 @@ def test_pump_standstill_frequencies_match_linear_model(pump):
     geometrically exact beams clamped at the turbo, bolted joint as a 6x6 spring) matches
     the linear model (multi-blade coordinates, K_Eb) within 0.5 % (measured -0.003 to
     +0.17 %: the blades' two-node elements are slightly stiff)."""
-    from rotormbs.mbs.rotor import build_multibody
+    from rotormbs.mbs.system import natural_frequencies_at_rest
 
     linear = rotormbs.modal(conservative(pump), 0.0, 24).natural_frequency_rad_s
     linear = linear[linear < 2 * np.pi * 1700.0]
-    rotor = build_multibody(pump, SpeedProfile(kind="ramp", final_speed=0.0, ramp_time=1.0))
-    rotor.mbs.Assemble()
-    values, _ = rotor.mbs.ComputeODE2Eigenvalues(computeComplexEigenvalues=False,
-                                                 useAbsoluteValues=True)
-    multibody = np.sqrt(np.abs(values))
+    multibody = natural_frequencies_at_rest(pump)
     nearest = np.array([multibody[np.argmin(np.abs(multibody - w))] for w in linear])
     assert len(linear) == 18
     np.testing.assert_allclose(nearest, linear, rtol=5e-3)

@@ -13,7 +13,6 @@ import numpy as np
 import pytest
 
 import rotormbs
-from rotormbs.errors import ModelError
 from rotormbs.model import Bearing
 from rotormbs.profiles import SpeedProfile
 
@@ -22,14 +21,10 @@ MODELS = Path(__file__).resolve().parents[1] / "models"
 
 
 def _standstill_frequencies(model, subdivisions):
-    from rotormbs.mbs.rotor import MultibodyOptions, build_multibody
+    from rotormbs.mbs.options import MultibodyOptions
+    from rotormbs.mbs.system import natural_frequencies_at_rest
 
-    rotor = build_multibody(model, SpeedProfile(kind="ramp", final_speed=0.0, ramp_time=1.0),
-                            options=MultibodyOptions(beam_subdivisions=subdivisions))
-    rotor.mbs.Assemble()
-    values, _ = rotor.mbs.ComputeODE2Eigenvalues(computeComplexEigenvalues=False,
-                                                 useAbsoluteValues=True)
-    return np.sqrt(np.abs(values))
+    return natural_frequencies_at_rest(model, MultibodyOptions(beam_subdivisions=subdivisions))
 
 
 def _nearest(values, targets):
@@ -124,36 +119,26 @@ def test_interrupted_run_leaves_complete_files(tmp_path):
     assert (out / "solution.sol").exists() and not list(out.glob(".*"))
 
 
-def test_unsupported_bearings_are_clear_errors():
-    from rotormbs.mbs.rotor import MultibodyOptions, build_multibody
+def coarse_ffrf(model):
+    """FFRF options of the fast tests: N = 8 cells around, length / 40 axially."""
+    from rotormbs.mbs.options import MultibodyOptions
 
-    model = rotormbs.load_model(MODELS / "friswell_5_9_1.toml")
-    cross = dataclasses.replace(model, bearings=(
-        Bearing(position=0.0, kxx=1e6, kyy=1e6, kxy=1e5), model.bearings[1]))
-    profile = SpeedProfile(kind="ramp", final_speed=1.0, ramp_time=1.0)
-    with pytest.raises(ModelError) as info:
-        build_multibody(cross, profile, options=MultibodyOptions(shaft="ffrf"))
-    assert str(info.value) == ("multibody model: bearing 1: cross-coupled terms (kxy, kyx, "
-                               "cxy, cyx) are not supported with shaft = 'ffrf'; use "
-                               "shaft = 'beam'")
-    amb = rotormbs.load_model(MODELS / "amb_rotor.toml")
-    law = dataclasses.replace(amb.bearings[0].amb, saturation_current=1.0,
-                              derivative_filter_time_constant=0.0)
-    saturated = dataclasses.replace(amb, bearings=(
-        dataclasses.replace(amb.bearings[0], amb=law), amb.bearings[1]))
-    with pytest.raises(ModelError) as info:
-        build_multibody(saturated, profile, options=MultibodyOptions(shaft="ffrf"))
-    assert str(info.value) == ("multibody model: bearing 1: AMB current saturation is not "
-                               "supported with shaft = 'ffrf'; use shaft = 'beam'")
+    return MultibodyOptions(shaft="ffrf", ffrf_circumferential_divisions=8,
+                            ffrf_axial_element_size=model.length / 40)
 
 
-def _orbit_vs_linear(model, speed, station, duration, step):
+def formulation_options(shaft, model):
+    """Multibody options of a test run with the ``shaft`` formulation."""
+    return coarse_ffrf(model) if shaft == "ffrf" else None
+
+
+def orbit_vs_linear(model, speed, station, duration, step, options=None):
     """Steady orbit semi-axes (x, y) at a constant speed, multibody and linear (m)."""
     from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
 
     profile = SpeedProfile(kind="ramp", final_speed=speed, ramp_time=1e-6, start_speed=speed)
     result = simulate_runup(model, profile, duration, IntegratorSettings(step=step),
-                            stations=(station,), progress=False)
+                            stations=(station,), progress=False, options=options)
     assert result.complete
     k = int(np.argmin(np.abs(result.stations - station)))
     tail = result.time > duration - 2 * 2 * np.pi / speed
@@ -176,7 +161,7 @@ def test_cross_coupled_bearing_matches_linear_response():
     coupled = dataclasses.replace(model, bearings=bearings + (
         Bearing(position=0.3, cxx=400.0, cyy=400.0),))
     assert np.all(rotormbs.modal(coupled, 150.0, 6).damping_ratio > 0)
-    measured, linear = _orbit_vs_linear(coupled, 150.0, 0.3, 0.6, 3e-4)
+    measured, linear = orbit_vs_linear(coupled, 150.0, 0.3, 0.6, 3e-4)
     transposed = rotormbs.unbalance_response(dataclasses.replace(coupled, bearings=tuple(
         dataclasses.replace(b, kxy=b.kyx, kyx=b.kxy, cxy=b.cyx, cyx=b.cxy)
         for b in coupled.bearings)), [150.0], 0.3)
@@ -185,18 +170,53 @@ def test_cross_coupled_bearing_matches_linear_response():
     np.testing.assert_allclose(measured, linear, rtol=5e-3)
 
 
-def test_amb_derivative_filter_matches_linear_response():
+def short_rotor_on_cross_coupled_bearings():
+    """A short, thick steel rotor (0.2 m x 80 mm, first bending far above its rigid-body
+    modes at 757 and 1206-1236 rad/s) on two orthotropic, cross-coupled, damped bearings,
+    unbalanced off mid-span so that both rigid-body modes respond."""
+    from rotormbs.model import RotorModel, ShaftSection, Unbalance
+
+    steel = rotormbs.load_model(MODELS / "amb_rotor.toml").shaft[0].material
+    k = 2e6
+    bearings = tuple(Bearing(position=z, kxx=k, kyy=3 * k, kxy=0.5 * k, kyx=-0.5 * k,
+                             cxx=800.0, cyy=800.0, cxy=300.0, cyx=-100.0) for z in (0.0, 0.2))
+    return RotorModel(name="short rotor", materials=(steel,), bearings=bearings,
+                      shaft=(ShaftSection(length=0.2, outer_diameter=0.08, material=steel,
+                                          elements=4),),
+                      unbalances=(Unbalance(position=0.05, mass_eccentricity=2e-4),))
+
+
+@pytest.mark.parametrize("shaft", ["beam", "ffrf"])
+def test_cross_coupled_bearings_on_both_shaft_formulations(shaft):
+    """The cross-coupled bearing connector on either shaft body: the short rotor at a
+    constant 500 rad/s (between its rigid-body modes, all damped) has the linear steady
+    orbit within 0.5 % (measured 0.09 % beam, 0.10 % coarse FFRF). Transposing the cross
+    terms would shrink the y orbit by 22 %, so their sign convention is seen."""
+    model = short_rotor_on_cross_coupled_bearings()
+    assert np.all(rotormbs.modal(model, 500.0, 4).damping_ratio > 0)
+    transposed = dataclasses.replace(model, bearings=tuple(
+        dataclasses.replace(b, kxy=b.kyx, kyx=b.kxy, cxy=b.cyx, cyx=b.cxy)
+        for b in model.bearings))
+    measured, linear = orbit_vs_linear(model, 500.0, 0.05, 0.3, 1e-4,
+                                       formulation_options(shaft, model))
+    assert abs(rotormbs.unbalance_response(transposed, [500.0], 0.05).y[0]) < 0.8 * linear[1]
+    np.testing.assert_allclose(measured, linear, rtol=5e-3)
+
+
+@pytest.mark.parametrize("shaft, tolerance", [("beam", 5e-3), ("ffrf", 2e-2)])
+def test_amb_derivative_filter_matches_linear_response(shaft, tolerance):
     """AMB rotor with PD control whose derivative rolls off at tau = 0.1 ms (a Maxwell
     branch in the multibody model, the filter state in the linear one), unbalance at the
-    impeller, constant 400 rad/s: orbit within 0.5 % of the linear steady response
-    (measured 0.08 / 0.14 %)."""
+    impeller, constant 400 rad/s: orbit within 0.5 % of the linear steady response with
+    the beam shaft (measured 0.08 / 0.14 %), 2 % with the coarse FFRF shaft."""
     from rotormbs.model import Unbalance
 
     model = rotormbs.load_model(MODELS / "amb_rotor.toml")
     unbalanced = dataclasses.replace(model, unbalances=(
         Unbalance(position=0.35, mass_eccentricity=1e-4),))
-    measured, linear = _orbit_vs_linear(unbalanced, 400.0, 0.35, 0.3, 2e-4)
-    np.testing.assert_allclose(measured, linear, rtol=5e-3)
+    measured, linear = orbit_vs_linear(unbalanced, 400.0, 0.35, 0.3, 2e-4,
+                                       formulation_options(shaft, unbalanced))
+    np.testing.assert_allclose(measured, linear, rtol=tolerance)
 
 
 @pytest.mark.parametrize("args, message", [
@@ -242,7 +262,7 @@ def test_torque_drive_lags_a_ramp_by_acceleration_over_bandwidth():
     """Motor torque from a proportional speed controller, T = J_p 2 pi f_c (W_ref - W):
     on a ramp of acceleration a the rigid spin lags by a / (2 pi f_c) once the start
     transient (time constant 1 / (2 pi f_c)) has died out; measured lag within 5 %."""
-    from rotormbs.mbs.rotor import MultibodyOptions
+    from rotormbs.mbs.options import MultibodyOptions
     from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
 
     model = rotormbs.load_model(MODELS / "jeffcott.toml")
@@ -257,7 +277,7 @@ def test_torque_drive_lags_a_ramp_by_acceleration_over_bandwidth():
     assert lag == pytest.approx(acceleration / (2 * np.pi * bandwidth), rel=0.05)
 
 
-def _levitated_rigid_rotor(limit):
+def levitated_rigid_rotor(limit):
     """A short, thick steel shaft (first bending far above the AMB modes) on two equal
     filtered AMBs at its ends with a saturation limit, unbalanced at mid-span: in the
     cylindrical mode it is a point mass on twice one bearing's law."""
@@ -278,7 +298,7 @@ def _levitated_rigid_rotor(limit):
                       unbalances=(Unbalance(position=0.1, mass_eccentricity=2e-4),))
 
 
-def _point_mass_orbit(model, speed, times):
+def point_mass_orbit(model, speed, times):
     """x(t) of the point-mass equivalent of :func:`_levitated_rigid_rotor` (scipy LSODA)."""
     from scipy.integrate import solve_ivp
 
@@ -305,7 +325,8 @@ def _point_mass_orbit(model, speed, times):
     return solution.y[0]
 
 
-def test_amb_current_saturation_matches_point_mass_reference():
+@pytest.mark.parametrize("shaft, same_law", [("beam", 1e-6), ("ffrf", 1e-5)])
+def test_amb_current_saturation_matches_point_mass_reference(shaft, same_law):
     """Current saturation: a levitated rigid rotor at its cylindrical resonance
     (388 rad/s), whose unsaturated current command peaks at 0.72 A, limited to 0.6 A.
     The multibody x(t) at a bearing over 0.08 s matches an independent point-mass
@@ -313,7 +334,10 @@ def test_amb_current_saturation_matches_point_mass_reference():
     peak (measured 0.65 %; the kink of the saturation makes the error first order in the
     step: 12 / 10.6 / 5.2 % for 2000 / 4000 / 8000 steps at a 0.5 A limit), five times
     closer than the unsaturated response is. With a limit far above the current the law
-    equals the Maxwell-branch implementation to 1e-6."""
+    equals the Maxwell-branch implementation to 1e-6 of the peak with the beam shaft; with
+    the FFRF shaft (coarse mesh: the rotor is rigid in these modes) to 1e-5 (measured
+    4e-6 at Newton's default tolerance, 1.7e-6 at 1e-8 and 1e-10: the law's point joined
+    to the body by a constraint is not the Maxwell branch's direct attachment)."""
     from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
 
     speed, duration = 388.0, 0.08
@@ -321,22 +345,24 @@ def test_amb_current_saturation_matches_point_mass_reference():
     profile = SpeedProfile(kind="ramp", final_speed=speed, ramp_time=1e-6, start_speed=speed)
     runs = {}
     for limit in (0.6, None):
-        model = _levitated_rigid_rotor(limit)
+        model = levitated_rigid_rotor(limit)
         result = simulate_runup(model, profile, duration,
-                                IntegratorSettings(step=duration / 2000), progress=False)
+                                IntegratorSettings(step=duration / 2000), progress=False,
+                                options=formulation_options(shaft, model))
         assert result.complete
         k = int(np.argmin(np.abs(result.stations)))
         runs[limit] = np.interp(times, result.time, result.x[:, k])
-    reference = _point_mass_orbit(_levitated_rigid_rotor(0.6), speed, times)
-    linear = _point_mass_orbit(_levitated_rigid_rotor(1e3), speed, times)
+    reference = point_mass_orbit(levitated_rigid_rotor(0.6), speed, times)
+    linear = point_mass_orbit(levitated_rigid_rotor(1e3), speed, times)
     scale = np.max(np.abs(reference))
     error = np.sqrt(np.mean((runs[0.6] - reference) ** 2)) / scale
     effect = np.sqrt(np.mean((linear - reference) ** 2)) / scale
     assert error < 0.02
     assert effect > 5 * error
     assert np.sqrt(np.mean((runs[None] - linear) ** 2)) / scale < 0.02
-    high = simulate_runup(_levitated_rigid_rotor(1e3), profile, duration,
-                          IntegratorSettings(step=duration / 2000), progress=False)
+    high = simulate_runup(levitated_rigid_rotor(1e3), profile, duration,
+                          IntegratorSettings(step=duration / 2000), progress=False,
+                          options=formulation_options(shaft, model))
     k = int(np.argmin(np.abs(high.stations)))
     np.testing.assert_allclose(np.interp(times, high.time, high.x[:, k]), runs[None],
-                               rtol=0, atol=1e-6 * scale)
+                               rtol=0, atol=same_law * scale)

@@ -1,20 +1,15 @@
 """``rotormbs runup MODEL --profile ramp|smooth|table --to-rpm N --duration T [--step S]
-[--shaft beam|ffrf] --out DIR``: a nonlinear run-up of the multibody model."""
+[--shaft beam|ffrf] [--turbo beam|ffrf] --out DIR``: a nonlinear run-up of the multibody
+model (:func:`rotormbs.mbs.output.run_to_folder`)."""
 
 from __future__ import annotations
 
-import math
-import os
-import tempfile
 from pathlib import Path
 
 from ..errors import AnalysisError
+from ..mbs.options import BODY_FORMULATIONS, DRIVES
 from ..units import rpm_to_rad_s
 from .arguments import output_folder, parse_positive, parse_shaft_position
-
-#: Values of ``--shaft`` (``rotormbs.mbs.rotor.SHAFT_FORMULATIONS``, kept here so that
-#: the parser is built without importing the multibody package).
-SHAFT_CHOICES = ("ffrf", "beam")
 
 
 def _table(path: str) -> list[tuple[float, float]]:
@@ -33,59 +28,37 @@ def _table(path: str) -> list[tuple[float, float]]:
     return [(float(t), float(rpm_to_rad_s(w))) for t, w in data]
 
 
-def _run(args) -> list[Path]:
-    from ..linear.response import unbalance_response
-    from ..mbs.rotor import MultibodyOptions
-    from ..mbs.runup import IntegratorSettings, simulate_runup, write_runup
-    from ..model import load_model
-    from ..plot_runup import write_animation
+def _profile(args, duration: float):
     from ..profiles import profile_from_cli
 
-    model = load_model(args.model)
-    duration = parse_positive(args.duration, "--duration")
     if args.profile == "table":
         if not args.table:
             raise AnalysisError("--table: a table profile needs --table FILE (time_s, speed_rpm)")
-        profile = profile_from_cli("table", 0.0, 1.0, _table(args.table))
-    else:
-        if args.to_rpm is None:
-            raise AnalysisError(f"--to-rpm: the {args.profile} profile needs a final speed")
-        ramp = parse_positive(args.ramp_time, "--ramp-time") if args.ramp_time else duration
-        top_speed = rpm_to_rad_s(parse_positive(args.to_rpm, "--to-rpm"))
-        profile = profile_from_cli(args.profile, top_speed, ramp)
-    top_hz = max(profile.top_speed / (2 * math.pi), 1.0)
-    step = (parse_positive(args.step, "--step") if args.step
-            else min(1e-3, 1.0 / (40.0 * top_hz)))
-    stations = tuple(parse_shaft_position(s, "--station") for s in args.station)
-    out = output_folder(args)
-    # The solver writes its solution file progressively: it goes under a temporary name and
-    # is renamed only once the run has ended, complete or not.
-    handle, partial = tempfile.mkstemp(prefix=".solution.", suffix=".sol", dir=out)
-    os.close(handle)
-    try:
-        result = simulate_runup(model, profile, duration, IntegratorSettings(step=step),
-                                stations=stations,
-                                options=MultibodyOptions(shaft=args.shaft, drive=args.drive),
-                                progress=not args.quiet,
-                                solution_file=partial, node_sensors=True)
-        solution = out / "solution.sol"
-        os.replace(partial, solution)
-    finally:
-        Path(partial).unlink(missing_ok=True)
-    linear = None
-    if model.unbalances and len(result.speed):
-        import numpy as np
+        return profile_from_cli("table", 0.0, 1.0, _table(args.table))
+    if args.to_rpm is None:
+        raise AnalysisError(f"--to-rpm: the {args.profile} profile needs a final speed")
+    ramp = parse_positive(args.ramp_time, "--ramp-time") if args.ramp_time else duration
+    top_speed = rpm_to_rad_s(parse_positive(args.to_rpm, "--to-rpm"))
+    return profile_from_cli(args.profile, top_speed, ramp)
 
-        speeds = np.linspace(max(float(result.speed.min()), 1.0), float(result.speed.max()), 200)
-        linear = {}
-        for z in result.stations:
-            response = unbalance_response(model, speeds, float(z))
-            linear[float(z)] = (speeds, response.major_semi_axis)
-    written = write_runup(result, out, args.model, str(solution), linear=linear)
-    written.append(solution)
-    if len(result.time) > 1:
-        written.append(out / "animation.gif")
-        write_animation(result, written[-1])
+
+def _run(args) -> list[Path]:
+    from ..model import load_model
+
+    duration = parse_positive(args.duration, "--duration")
+    profile = _profile(args, duration)
+    step = parse_positive(args.step, "--step") if args.step else None
+    stations = tuple(parse_shaft_position(s, "--station") for s in args.station)
+    model = load_model(args.model)
+    out = output_folder(args)
+
+    from ..mbs.options import MultibodyOptions
+    from ..mbs.output import run_to_folder
+
+    result, written = run_to_folder(
+        model, args.model, profile, duration, out, step=step, stations=stations,
+        options=MultibodyOptions(shaft=args.shaft, turbo=args.turbo, drive=args.drive),
+        progress=not args.quiet)
     if not result.complete:
         raise _Incomplete(result.message, written)
     return written
@@ -113,10 +86,13 @@ def register(command) -> None:
                      help="time step (s); default 1/40 of a revolution at top speed, <= 1 ms")
     sub.add_argument("--station", action="append", default=[],
                      help="extra shaft position (m) to record; repeatable")
-    sub.add_argument("--drive", choices=("speed", "torque"), default="speed",
+    sub.add_argument("--drive", choices=DRIVES, default="speed",
                      help="speed: prescribed speed; torque: motor torque from a proportional "
                           "speed controller (5 Hz bandwidth) following the profile")
-    sub.add_argument("--shaft", choices=SHAFT_CHOICES, default="beam",
+    sub.add_argument("--shaft", choices=BODY_FORMULATIONS, default="beam",
                      help="shaft formulation: geometrically exact beam (beam, default) or "
                           "flexible FFRF body of a 3-D mesh (ffrf)")
+    sub.add_argument("--turbo", choices=BODY_FORMULATIONS, default="beam",
+                     help="turbo formulation, as for --shaft (beam); blade rows are always "
+                          "geometrically exact beams")
     sub.add_argument("--quiet", action="store_true", help="no progress line")

@@ -1,10 +1,11 @@
 """Run-up (spin-up) transients of the multibody rotor, with progress and safe outputs.
 
 :func:`simulate_runup` integrates the Exudyn model with generalised-alpha and returns a
-:class:`RunupResult`; :func:`write_runup` writes it (each file atomically). A Ctrl-C or a
+:class:`RunupResult` (:func:`rotormbs.mbs.output.write_runup` writes it, each file
+atomically); :func:`kicked_transient` is the constant-speed free response to a force
+pulse, from which the validation identifies the multibody model's poles. A Ctrl-C or a
 solver failure stops the integration after the current step: the result then covers the
-time computed so far, says so (``complete = False`` and ``message``), and is written the
-same way, so no file is ever half-written.
+time computed so far and says so (``complete = False`` and ``message``).
 """
 
 from __future__ import annotations
@@ -20,46 +21,38 @@ import numpy as np
 from ..errors import AnalysisError
 from ..model import RotorModel
 from ..profiles import SpeedProfile
-from .rotor import MultibodyOptions, MultibodyRotor, build_multibody
+from .drive import follow_profile
+from .options import MultibodyOptions
+from .settings import IntegratorSettings, newton_defaults, simulation_settings
+from .system import MultibodyRotor, build_multibody
+
+__all__ = ["LateralPulse", "RunupResult", "kicked_transient", "simulate_runup"]
 
 
 @dataclass(frozen=True)
-class IntegratorSettings:
-    """Generalised-alpha settings (see DESIGN.md's Exudyn field notes).
+class LateralPulse:
+    """A half-sine force pulse in x at a shaft station, starting at t = 0.
 
-    ``relative_tolerance`` 1e-6 and ``absolute_tolerance`` 1e-4 converge from rest without
-    endless step halving; modified Newton was faster for spring-supported rotors; the sparse
-    linear solver was about 20 % faster than the dense one on the Friswell beam rotor
-    (200 coordinates). ``None`` for the relative tolerance and for Newton's variant means
-    :func:`newton_defaults` of the model.
+    Parameters
+    ----------
+    station
+        Axial position (m); it is recorded.
+    impulse
+        Time integral of the force (N s).
+    duration
+        Length of the pulse (s).
     """
 
-    step: float
-    spectral_radius: float = 0.9
-    relative_tolerance: float | None = None
-    absolute_tolerance: float = 1e-4
-    modified_newton: bool | None = None
-    sparse_solver: bool = True
+    station: float
+    impulse: float
+    duration: float
 
-    def __post_init__(self):
-        if not self.step > 0:
-            raise AnalysisError(f"step must be positive, got {self.step:g} s")
-
-
-def newton_defaults(model: RotorModel) -> tuple[float, bool]:
-    """Newton's relative tolerance and whether to use modified Newton, for ``model``.
-
-    Rotors without blades: 1e-6 and modified Newton (fastest, measured; 1e-8 costs 15 %
-    on the Friswell and Jeffcott run-ups for identical orbits). With blade rows: 1e-8 and
-    full Newton. The blades' axial and lag modes (10-30 kHz) under centrifugal load collect
-    the error a looser tolerance leaves: on the pump model at 36,000 rpm the orbit of the
-    balanced rotor jumped from 1e-9 m to 2e-6 m after about 80 steps with 1e-6 or 1e-7
-    and stayed at 5e-11 m over 600 steps with 1e-8; modified Newton, even at 2000 rad/s,
-    left a spurious 1.8e-6 m orbit where full Newton gave 5e-10 m.
-    """
-    if model.blade_rows:
-        return 1e-8, False
-    return 1e-6, True
+    def force(self, t: float) -> float:
+        """The x force (N) at time ``t`` (s)."""
+        if not 0.0 <= t < self.duration:
+            return 0.0
+        return self.impulse * math.pi / (2.0 * self.duration) * math.sin(
+            math.pi * t / self.duration)
 
 
 @dataclass(eq=False)
@@ -85,8 +78,11 @@ class RunupResult:
     node_x: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
     node_y: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
     shaft: str = "beam"
+    turbo: str | None = None
     blade_labels: tuple[str, ...] = ()
     blade_tip_deflection: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    newton_iterations_per_step: float = float("nan")
+    jacobians_per_step: float = float("nan")
 
     @property
     def end_time(self) -> float:
@@ -129,6 +125,7 @@ class RunupResult:
         return {
             "model": self.model_name,
             "shaft": self.shaft,
+            "turbo": self.turbo,
             "profile": {"kind": self.profile.kind, "final_speed_rad_s": self.profile.top_speed,
                         "ramp_time_s": self.profile.end_of_ramp},
             "end_time_s": self.end_time,
@@ -137,11 +134,17 @@ class RunupResult:
             "wall_time_s": self.wall_time,
             "steps_per_s": steps_per_s,
             "real_time_factor": self.end_time / self.wall_time if self.wall_time > 0 else None,
+            "newton_iterations_per_step": _finite_or_none(self.newton_iterations_per_step),
+            "jacobians_per_step": _finite_or_none(self.jacobians_per_step),
             "complete": self.complete,
             "message": self.message,
             "peaks": self.peaks(),
             "blade_tip_peaks": self.blade_peaks(),
         }
+
+
+def _finite_or_none(value: float):
+    return float(value) if math.isfinite(value) else None
 
 
 class _Progress:
@@ -184,6 +187,7 @@ def simulate_runup(
     solution_file: str | None = None,
     node_sensors: bool = False,
     initial_speed: float | None = None,
+    pulse: LateralPulse | None = None,
     setup=None,
 ) -> RunupResult:
     """Integrate a run-up of ``model`` under ``profile`` for ``duration`` seconds.
@@ -208,19 +212,23 @@ def simulate_runup(
         Record every node (for animations).
     initial_speed
         Spin at t = 0 (rad/s); default ``profile.speed(0)``.
+    pulse
+        A force pulse on the shaft (its station is recorded).
     setup
-        Optional ``setup(rotor)`` called after the system is built and before it is
-        assembled; it may add items and return a ``hook(mbs, t)`` run at every step start
-        (e.g. to apply an impulse), or ``None``.
+        Optional ``setup(rotor)`` called with the built
+        :class:`~rotormbs.mbs.system.MultibodyRotor` before it is assembled; it may add
+        items (sensors, loads) or change parameters, and return a ``hook(mbs, t)`` run
+        before every step, or None.
     """
     if not duration > 0:
         raise AnalysisError(f"duration must be positive, got {duration:g} s")
-    import exudyn as exu
-
     speed0 = profile.speed(0.0) if initial_speed is None else initial_speed
-    rotor = build_multibody(model, profile, stations, options, initial_speed=speed0,
+    if pulse is not None:
+        stations = (*stations, float(pulse.station))
+    rotor = build_multibody(model, stations, options, initial_speed=speed0,
                             node_sensors=node_sensors)
     mbs = rotor.mbs
+    load = rotor.add_lateral_load(float(pulse.station)) if pulse is not None else None
     hook = setup(rotor) if setup is not None else None
     bar = _Progress(duration, progress)
     stop = {"requested": False}
@@ -228,40 +236,25 @@ def simulate_runup(
     def pre_step(system, t):
         if hook is not None:
             hook(system, t)
-        system.SetObjectParameter(rotor.drive, "offset", profile.angle(t))
-        system.SetObjectParameter(rotor.drive, "velocityOffset", profile.speed(t))
+        if load is not None:
+            system.SetLoadParameter(load, "loadVector", [pulse.force(t), 0.0, 0.0])
+        follow_profile(system, rotor.drive, profile, t)
         bar.update(t, profile.speed(t))
         return not stop["requested"]
 
     mbs.SetPreStepUserFunction(pre_step)
     mbs.Assemble()
-    simulation = exu.SimulationSettings()
-    integration = simulation.timeIntegration
-    integration.endTime = duration
-    integration.numberOfSteps = max(1, int(round(duration / settings.step)))
     tolerance, modified = newton_defaults(model)
     if settings.relative_tolerance is not None:
         tolerance = settings.relative_tolerance
     if settings.modified_newton is not None:
         modified = settings.modified_newton
-    integration.newton.relativeTolerance = tolerance
-    integration.newton.absoluteTolerance = settings.absolute_tolerance
-    integration.newton.useModifiedNewton = modified
-    integration.generalizedAlpha.spectralRadius = settings.spectral_radius
-    if settings.sparse_solver:
-        simulation.linearSolver.solverType = exu.LinearSolverType.EigenSparse
-    integration.verboseMode = 0
-    simulation.solution.file.write = solution_file is not None
-    if solution_file is not None:
-        simulation.solution.file.binary = True
-        simulation.solution.file.name = solution_file
-        simulation.solution.file.writePeriod = max(settings.step, duration / 2000.0)
-        # positions only: the replay needs no more (the pump's 1.5 s run-up: 117 MB with
-        # velocities and accelerations)
-        export = simulation.solution.file.export
-        export.velocities = export.accelerations = export.algebraicCoordinates = False
-    simulation.solution.sensors.writePeriod = settings.step
-    simulation.show.computationTime = False
+    simulation = simulation_settings(
+        duration, settings.step, spectral_radius=settings.spectral_radius,
+        relative_tolerance=tolerance, absolute_tolerance=settings.absolute_tolerance,
+        modified_newton=modified, sparse_solver=settings.sparse_solver,
+        solution_file=solution_file,
+        solution_period=max(settings.step, duration / 2000.0))
 
     def interrupt(signum, frame):
         stop["requested"] = True
@@ -284,6 +277,17 @@ def simulate_runup(
     return _collect(rotor, profile, settings.step, wall, complete=not message, message=message)
 
 
+def kicked_transient(model: RotorModel, speed: float, pulse: LateralPulse, duration: float,
+                     step: float, options: MultibodyOptions | None = None,
+                     progress: bool = False) -> RunupResult:
+    """Free response of ``model`` spinning at a constant ``speed`` (rad/s) from t = 0 to a
+    force pulse, for ``duration`` s in steps of ``step`` s; the pulse's station and the
+    model's stations are recorded."""
+    profile = SpeedProfile(kind="ramp", final_speed=speed, start_speed=speed, ramp_time=1e-9)
+    return simulate_runup(model, profile, duration, IntegratorSettings(step=step),
+                          progress=progress, pulse=pulse, options=options)
+
+
 def _collect(rotor: MultibodyRotor, profile, step, wall, complete, message) -> RunupResult:
     mbs = rotor.mbs
     stations = np.array(sorted(rotor.station_sensors))
@@ -292,8 +296,8 @@ def _collect(rotor: MultibodyRotor, profile, step, wall, complete, message) -> R
     speed_data = mbs.GetSensorStoredData(rotor.speed_sensor)
     n = min(n, len(speed_data))
     # a bearing's force may come from several connectors (an AMB's filter branch)
-    forces = [sum(mbs.GetSensorStoredData(s)[:, :3] for s in sensors) for _, *sensors in
-              rotor.bearing_sensors]  # time, x, y
+    forces = [sum(mbs.GetSensorStoredData(s)[:, :3] for s in bearing.sensors)
+              for bearing in rotor.bearing_sensors]  # time, x, y
     if forces:
         n = min(n, *(len(f) for f in forces))
     blades = [(mbs.GetSensorStoredData(root), mbs.GetSensorStoredData(tip))
@@ -307,13 +311,18 @@ def _collect(rotor: MultibodyRotor, profile, step, wall, complete, message) -> R
     fy = np.column_stack([f[:n, 2] for f in forces]) if forces else np.zeros((n, 0))
     result = RunupResult(
         model_name=rotor.model.name, profile=profile, time=time_s, speed=speed_data[:n, 3],
-        stations=stations, x=x, y=y, bearing_labels=tuple(label for label, *_ in
-                                                         rotor.bearing_sensors),
+        stations=stations, x=x, y=y,
+        bearing_labels=tuple(bearing.label for bearing in rotor.bearing_sensors),
         bearing_force_x=fx, bearing_force_y=fy, steps=max(n - 1, 0), wall_time=wall,
         step=step, complete=complete, message=message, shaft=rotor.shaft,
+        turbo=rotor.options.turbo if rotor.model.turbo is not None else None,
         blade_labels=tuple(label for label, *_ in rotor.blade_sensors),
         blade_tip_deflection=(np.column_stack([t[:n, 3] - r[:n, 3] for r, t in blades])
                               if blades else np.zeros((n, 0))))
+    solver = mbs.sys.get("dynamicSolver")
+    if solver is not None and result.steps > 0:
+        result.newton_iterations_per_step = solver.it.newtonStepsCount / result.steps
+        result.jacobians_per_step = solver.it.newtonJacobiCount / result.steps
     if rotor.node_sensors:
         data = [mbs.GetSensorStoredData(s) for s in rotor.node_sensors]
         m = min(len(d) for d in data)
@@ -321,93 +330,3 @@ def _collect(rotor: MultibodyRotor, profile, step, wall, complete, message) -> R
         result.node_x = np.column_stack([d[:m, 1] for d in data])
         result.node_y = np.column_stack([d[:m, 2] for d in data])
     return result
-
-
-REPLAY_SCRIPT = '''"""Replay this run-up in Exudyn's SolutionViewer (needs a display with OpenGL).
-
-    python replay.py
-
-Rebuilds the multibody system from the model file and loads the solution file beside
-this script. Written by `rotormbs runup`.
-"""
-
-from pathlib import Path
-
-import exudyn.utilities as utilities
-from exudyn.interactive import SolutionViewer
-
-import rotormbs
-from rotormbs.mbs.rotor import MultibodyOptions, build_multibody
-from rotormbs.profiles import SpeedProfile
-
-HERE = Path(__file__).resolve().parent
-model = rotormbs.load_model({model_path!r})
-rotor = build_multibody(model, SpeedProfile(**{profile!r}), stations={stations!r},
-                        options=MultibodyOptions(shaft={shaft!r}))
-rotor.mbs.Assemble()
-solution = utilities.LoadSolutionFile(str(HERE / {solution!r}), safeMode=True)
-SolutionViewer(rotor.mbs, solution)
-'''
-
-
-def write_runup(result: RunupResult, out_dir, model_path: str = "",
-                solution_file: str | None = None, linear=None) -> list:
-    """Write runup.npz, runup.csv, runup.json and the two PNGs into ``out_dir``.
-
-    Each file is written atomically. ``solution_file`` (already complete) gets a
-    ``replay.py`` beside it; ``linear`` is passed to the amplitude plot.
-    """
-    from pathlib import Path
-
-    from ..export import write_atomic, write_json, write_text
-    from ..plot_runup import plot_amplitude_vs_speed, plot_waterfall
-
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    written = []
-    arrays = {
-        "time_s": result.time, "speed_rad_s": result.speed, "station_z_m": result.stations,
-        "x_m": result.x, "y_m": result.y,
-        "bearing_force_x_N": result.bearing_force_x, "bearing_force_y_N": result.bearing_force_y,
-        "bearing_labels": np.array(result.bearing_labels, dtype=str),
-        "blade_tip_deflection_m": result.blade_tip_deflection,
-        "blade_labels": np.array(result.blade_labels, dtype=str),
-    }
-
-    def save_npz(path):
-        with open(path, "wb") as handle:
-            np.savez_compressed(handle, **arrays)
-
-    written.append(write_atomic(out / "runup.npz", save_npz))
-    header = ["time_s", "speed_rpm"]
-    header += [f"x_{z:g}m_m" for z in result.stations] + [f"y_{z:g}m_m" for z in result.stations]
-    header += [f"Fx_{b}_N" for b in result.bearing_labels]
-    header += [f"Fy_{b}_N" for b in result.bearing_labels]
-    header += [f"tip_{b}_m" for b in result.blade_labels]
-    table = np.column_stack([result.time, result.speed * 30 / math.pi, result.x, result.y,
-                             result.bearing_force_x, result.bearing_force_y,
-                             result.blade_tip_deflection.reshape(len(result.time), -1)])
-
-    def save_csv(path):
-        np.savetxt(path, table, delimiter=",", header=",".join(h.replace(",", ";")
-                                                              for h in header),
-                   comments="", fmt="%.9g")
-
-    written.append(write_atomic(out / "runup.csv", save_csv))
-    written.append(write_json(out / "runup.json", result.summary()))
-    if len(result.time) > 1:
-        written.append(out / "amplitude_vs_speed.png")
-        plot_amplitude_vs_speed(result, written[-1], linear=linear)
-        main_station = int(np.argmax(np.max(result.orbit_radius, axis=0)))
-        written.append(out / "waterfall.png")
-        plot_waterfall(result, main_station, written[-1])
-    if solution_file is not None and Path(solution_file).exists():
-        profile = result.profile
-        written.append(write_text(out / "replay.py", REPLAY_SCRIPT.format(
-            model_path=str(Path(model_path).resolve()),
-            profile={"kind": profile.kind, "final_speed": profile.final_speed,
-                     "ramp_time": profile.ramp_time, "start_speed": profile.start_speed,
-                     "times": tuple(profile.times), "speeds": tuple(profile.speeds)},
-            stations=tuple(float(z) for z in result.stations),
-            solution=Path(solution_file).name, shaft=result.shaft)))
-    return written

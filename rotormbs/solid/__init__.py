@@ -1,6 +1,6 @@
 """Solid model of an axisymmetric body: revolved Hex8 mesh, element, assembly, node sets.
 
-numpy and scipy only (no Exudyn): the flexible FFRF bodies of :mod:`rotormbs.mbs.ffrf`
+numpy and scipy only (no Exudyn): the flexible FFRF bodies of :mod:`rotormbs.mbs.bodies.ffrf`
 are reduced from these matrices, and the tests hold them against scipy solutions of the
 full mesh.
 

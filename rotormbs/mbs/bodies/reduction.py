@@ -1,6 +1,6 @@
-r"""Flexible shaft body for the multibody model: ObjectFFRFreducedOrder of a revolved mesh.
+r"""Hurty--Craig--Bampton reduction of a revolved mesh and its ObjectFFRFreducedOrder.
 
-The mesh and its mass and stiffness come from :mod:`rotormbs.mbs.solid`. They are handed to
+The mesh and its mass and stiffness come from :mod:`rotormbs.solid`. They are handed to
 Exudyn's ``FEMinterface``, reduced with Hurty--Craig--Bampton modes whose boundaries are
 rigid (RBE2) interface node sets at chosen axial planes (bearings, joints), and turned into
 an ``ObjectFFRFreducedOrder`` whose floating frame is a ``NodeRigidBodyEP`` node.
@@ -13,10 +13,6 @@ Why these choices (measured on Exudyn 1.13.6, see ``docs/notes/ffrf.md``):
   interface, not on all of them: the marker cost grows with its node count, and because the
   HCB boundary is rigid (RBE2), any subset that spans a rigid motion moves exactly like the
   whole interface.
-- Constant spin by a ``TorsionalSpringDamper`` whose ``offset`` follows
-  :math:`\theta(t) = \Omega t` (set once per step, not in the Newton loop) and whose
-  ``velocityOffset`` is :math:`\Omega`; a ``NodeGenericData`` lets the measured rotation
-  go beyond :math:`\pm\pi`.
 
 Axes: shaft axis :math:`z`, spin about :math:`+z` (see :mod:`rotormbs.linear.dofs`).
 """
@@ -47,11 +43,6 @@ __all__ = [
     "reduce_shaft",
     "add_flexible_body",
     "add_interface_marker",
-    "add_bearing_to_ground",
-    "add_spin_drive",
-    "add_unbalance_mass",
-    "integrator_settings",
-    "spin_angle_error",
 ]
 
 
@@ -252,7 +243,7 @@ def reduce_shaft(
     fem.stiffnessMatrix = stiffness
     # Own vectorised surface: FEMinterface.VolumeToSurfaceElements loops in Python.
     fem.surface = [{"Name": "meshSurface", "Trigs": surface_triangles(mesh)}]
-    fem.metaData = {"source": "rotormbs.mbs.solid.revolved_hex_mesh"}
+    fem.metaData = {"source": "rotormbs.solid.revolved_hex_mesh"}
 
     interface_nodes = tuple(_interface_nodes(mesh, z, r) for z, r in zip(interface_planes, radii,
                                                                          strict=True))
@@ -351,6 +342,8 @@ def add_interface_marker(
     radius: float | None = None,
     node_count: int = 4,
     rigid: bool = True,
+    offset: Sequence[float] = (0.0, 0.0, 0.0),
+    rotation=None,
 ):
     """Marker on a few rim nodes of the body at plane ``z``.
 
@@ -370,6 +363,10 @@ def add_interface_marker(
     rigid : bool
         ``MarkerSuperElementRigid`` (position and orientation, default) or
         ``MarkerSuperElementPosition``.
+    offset, rotation : optional
+        Of a rigid marker: its point (m) and frame (3x3) relative to the frame the nodes
+        give (body axes at the ring centre). On an RBE2 interface this is the interface's
+        rigid motion carried to that point.
 
     Returns
     -------
@@ -384,216 +381,9 @@ def add_interface_marker(
     subset = [int(n) for n in rim_node_subset(mesh, z, radius, node_count)]
     weights = np.full(len(subset), 1.0 / len(subset))
     if rigid:
+        frame = np.eye(3) if rotation is None else np.asarray(rotation, dtype=float)
         return mbs.AddMarker(items.MarkerSuperElementRigid(
             bodyNumber=body.body, meshNodeNumbers=subset, weightingFactors=weights,
-            offset=[0.0, 0.0, 0.0]))
+            localHT=exu.HT(rotation=frame, translation=[float(v) for v in offset])))
     return mbs.AddMarker(items.MarkerSuperElementPosition(
         bodyNumber=body.body, meshNodeNumbers=subset, weightingFactors=weights))
-
-
-_GROUND_KEY = "rotormbs.ground"
-
-
-def _ground(mbs):
-    """The system's ground object, added once and remembered in ``mbs.sys``."""
-    if _GROUND_KEY not in mbs.sys:
-        mbs.sys[_GROUND_KEY] = mbs.AddObject(items.ObjectGround(name="rotormbsGround"))
-    return mbs.sys[_GROUND_KEY]
-
-
-def add_bearing_to_ground(
-    mbs,
-    body: FlexibleBody,
-    z: float,
-    stiffness: Sequence[float],
-    damping: Sequence[float] = (0.0, 0.0, 0.0),
-    *,
-    radius: float | None = None,
-    node_count: int = 4,
-):
-    """Linear bearing: a CartesianSpringDamper between ground and the interface at ``z``.
-
-    Parameters
-    ----------
-    mbs : exudyn.MainSystem
-    body : FlexibleBody
-    z : float
-        Axial position (m) of the bearing (a node plane, normally an interface plane).
-    stiffness : sequence of 3 float
-        Stiffness in x, y, z (N/m).
-    damping : sequence of 3 float
-        Damping in x, y, z (N s/m).
-    radius, node_count
-        Passed to :func:`add_interface_marker`.
-
-    Returns
-    -------
-    exudyn ObjectIndex
-    """
-    if len(stiffness) != 3 or len(damping) != 3:
-        raise ModelError(
-            f"add_bearing_to_ground: stiffness and damping: expected 3 values each, got "
-            f"{len(stiffness)} and {len(damping)}"
-        )
-    marker_body = add_interface_marker(mbs, body, z, radius=radius, node_count=node_count,
-                                       rigid=False)
-    frame_position = np.array(mbs.GetNodeParameter(body.reference_node, "referenceCoordinates")[:3])
-    marker_ground = mbs.AddMarker(items.MarkerBodyPosition(
-        bodyNumber=_ground(mbs), localPosition=list(frame_position + [0.0, 0.0, z])))
-    return mbs.AddObject(items.ObjectConnectorCartesianSpringDamper(
-        markerNumbers=[marker_ground, marker_body],
-        stiffness=list(map(float, stiffness)), damping=list(map(float, damping))))
-
-
-def add_spin_drive(
-    mbs,
-    body: FlexibleBody,
-    speed: float,
-    *,
-    stiffness: float,
-    damping: float,
-):
-    r"""Hold the body at constant spin :math:`\Omega` about :math:`+z`.
-
-    A ``TorsionalSpringDamper`` between ground and the floating-frame node, with
-    ``velocityOffset`` :math:`= \Omega` and ``offset`` set to :math:`\Omega t` for the end
-    of every step by the system's pre-step function (once per step, outside the Newton
-    loop; it replaces any other pre-step function). Start the body with
-    ``angular_velocity = (0, 0, speed)``.
-
-    Parameters
-    ----------
-    mbs : exudyn.MainSystem
-    body : FlexibleBody
-    speed : float
-        Spin speed (rad/s).
-    stiffness : float
-        Torsional stiffness (N m/rad) of the drive.
-    damping : float
-        Torsional damping (N m s/rad) of the drive.
-
-    Returns
-    -------
-    exudyn ObjectIndex
-        The connector (its ``offset`` holds the prescribed angle).
-    """
-    marker_ground = mbs.AddMarker(items.MarkerBodyRigid(bodyNumber=_ground(mbs),
-                                                        localPosition=[0.0, 0.0, 0.0]))
-    marker_frame = mbs.AddMarker(items.MarkerNodeRigid(nodeNumber=body.reference_node))
-    turns = mbs.AddNode(items.NodeGenericData(numberOfDataCoordinates=1,
-                                              initialCoordinates=[0.0]))
-    drive = mbs.AddObject(items.ObjectConnectorTorsionalSpringDamper(
-        markerNumbers=[marker_ground, marker_frame], nodeNumber=turns,
-        stiffness=float(stiffness), damping=float(damping),
-        offset=0.0, velocityOffset=float(speed)))
-
-    def track_prescribed_angle(mbs, t):
-        # Exudyn passes the time at the END of the coming step (1.13 docs), the instant
-        # at which the implicit integrator balances the forces.
-        mbs.SetObjectParameter(drive, "offset", speed * t)
-        return True
-
-    mbs.SetPreStepUserFunction(track_prescribed_angle)
-    return drive
-
-
-def add_unbalance_mass(
-    mbs,
-    body: FlexibleBody,
-    z: float,
-    radius: float,
-    mass: float,
-    *,
-    spin_speed: float = 0.0,
-):
-    """Unbalance: a point mass joined by a SphericalJoint to one rim node at plane ``z``.
-
-    The point mass sits on the first node of the ring (at 45 degrees from ``x``); it starts
-    with the rim velocity of a rigid spin ``spin_speed`` about ``z``.
-
-    Parameters
-    ----------
-    mbs : exudyn.MainSystem
-    body : FlexibleBody
-    z : float
-        Axial position (m) of a node plane.
-    radius : float
-        Nominal ring radius (m) of the rim node.
-    mass : float
-        Unbalance mass (kg).
-    spin_speed : float
-        Initial spin (rad/s) for the initial velocity.
-
-    Returns
-    -------
-    (exudyn NodeIndex, exudyn ObjectIndex)
-        The point-mass node and the MassPoint.
-    """
-    mesh = body.reduced.mesh
-    node = int(nodes_in_plane(mesh, z, radius)[0])
-    frame_position = np.array(mbs.GetNodeParameter(body.reference_node, "referenceCoordinates")[:3])
-    position = frame_position + mesh.nodes[node]
-    velocity = np.cross([0.0, 0.0, spin_speed], mesh.nodes[node])
-    point = mbs.AddNode(items.NodePoint(referenceCoordinates=list(position),
-                                        initialVelocities=list(velocity)))
-    mass_point = mbs.AddObject(items.ObjectMassPoint(mass=float(mass), nodeNumber=point))
-    marker_point = mbs.AddMarker(items.MarkerNodePosition(nodeNumber=point))
-    marker_rim = mbs.AddMarker(items.MarkerSuperElementPosition(
-        bodyNumber=body.body, meshNodeNumbers=[node], weightingFactors=[1.0]))
-    mbs.AddObject(items.ObjectJointSpherical(markerNumbers=[marker_rim, marker_point]))
-    return point, mass_point
-
-
-def integrator_settings(
-    end_time: float,
-    step_size: float,
-    *,
-    modified_newton: bool = True,
-    spectral_radius: float = 0.9,
-    relative_tolerance: float = 1e-6,
-    absolute_tolerance: float = 1e-4,
-    sensor_write_period: float | None = None,
-) -> exu.SimulationSettings:
-    """Generalised-alpha settings that work for stiff FFRF rotors (Exudyn 1.13 names).
-
-    ``newton.relativeTolerance = 1e-6``: the default 1e-8 makes stiff models halve the
-    step endlessly; ``absoluteTolerance = 1e-4`` for starts from rest. No solution file.
-
-    Parameters
-    ----------
-    end_time, step_size : float
-        Simulated time and fixed step (s).
-    modified_newton : bool
-        Modified (Jacobian kept while it converges) or full Newton.
-    spectral_radius : float
-        Generalised-alpha spectral radius at infinity (numerical damping, 1 = none).
-    relative_tolerance, absolute_tolerance : float
-        Newton tolerances.
-    sensor_write_period : float, optional
-        Sensor sampling period (s); default: every step.
-    """
-    if not (end_time > 0.0 and step_size > 0.0):
-        raise ModelError(
-            f"integrator_settings: end_time {end_time} s and step_size {step_size} s must be > 0"
-        )
-    settings = exu.SimulationSettings()
-    integration = settings.timeIntegration
-    integration.endTime = float(end_time)
-    integration.numberOfSteps = max(1, round(end_time / step_size))
-    integration.verboseMode = 0
-    integration.newton.useModifiedNewton = bool(modified_newton)
-    integration.newton.relativeTolerance = float(relative_tolerance)
-    integration.newton.absoluteTolerance = float(absolute_tolerance)
-    integration.generalizedAlpha.spectralRadius = float(spectral_radius)
-    settings.solution.file.write = False
-    settings.solution.sensors.writePeriod = float(
-        step_size if sensor_write_period is None else sensor_write_period)
-    settings.show.computationTime = False
-    return settings
-
-
-def spin_angle_error(mbs, drive) -> float:
-    """Drive angle error (rad) now: measured rotation minus the prescribed angle (offset)."""
-    rotation = mbs.GetObjectOutput(drive, exu.OutputVariableType.Rotation)
-    return float(rotation) - float(mbs.GetObjectParameter(drive, "offset"))
-

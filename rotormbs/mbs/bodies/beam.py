@@ -1,0 +1,148 @@
+r"""A rotor body of geometrically exact beams (``ObjectBeamGeometricallyExact``).
+
+The beam chain lies on the linear model's axial mesh (``beam_subdivisions`` elements per
+linear element, :class:`~rotormbs.mbs.options.MultibodyOptions`), on ``NodeRigidBodyEP``
+nodes whose local :math:`x` axis is the shaft axis :math:`z` (the beam's own axis); the
+section is the linear model's Timoshenko section (Cowper's shear coefficient). The beam's
+nonlinear strain measure gives geometric (centrifugal) stiffening by itself; gyroscopic,
+shear and rotary-inertia effects come from its 3-D kinematics.
+
+Rigid masses (disks, unbalances) are ``ObjectRigidBody`` items sharing their beam node, so
+they need no constraint. A point carried rigidly by a cross-section away from its centre
+(a joint's contact plane, a blade root) is a marker on a massless rigid body on the node.
+
+Axis frame: a beam node's frame is the axis frame (:mod:`rotormbs.mbs.bodies`) turned by
+:math:`R_y(-\pi/2)`; markers in the axis frame carry :math:`Q = R_y(\pi/2)`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...linear.elements import shear_coefficient
+from ...linear.mesh import BeamMesh
+from . import RigidMass
+
+#: Node frame -> axis frame: a vector v given in the axis frame is Q v in the node frame.
+_AXIS_IN_NODE = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])
+
+
+def _utilities():
+    import exudyn
+    import exudyn.utilities as utilities
+
+    return exudyn, utilities
+
+
+def beam_section(section):
+    """Exudyn section data of a shaft section: strains (axial, shear y, shear z, torsion,
+    bending y, bending z) of the beam's local frame, x along the axis."""
+    exu, _ = _utilities()
+    material = section.material
+    area, inertia = section.area, section.second_moment
+    kappa = shear_coefficient(section)
+    data = exu.BeamSection()
+    data.stiffnessMatrix = np.diag([
+        material.E * area, kappa * material.G * area, kappa * material.G * area,
+        material.G * 2.0 * inertia, material.E * inertia, material.E * inertia,
+    ])
+    data.massPerLength = material.rho * area
+    data.inertia = material.rho * np.diag([2.0 * inertia, inertia, inertia])
+    return data
+
+
+class BeamBody:
+    """A beam rotor body on ``mesh``, spinning about z at ``initial_speed`` at t = 0.
+
+    Parameters
+    ----------
+    mbs
+        The Exudyn ``MainSystem``.
+    name
+        Body name (``"shaft"`` or the turbo's).
+    mesh
+        The linear model's beam mesh of the body (nodes at every station it needs).
+    masses
+        Rigid masses on the body (:func:`~rotormbs.mbs.bodies.rigid_masses`).
+    divisions
+        Geometrically exact elements per mesh element.
+    initial_speed
+        Spin (rad/s) at t = 0.
+    """
+
+    formulation = "beam"
+
+    def __init__(self, mbs, name: str, mesh: BeamMesh, masses: list[RigidMass],
+                 divisions: int, initial_speed: float):
+        exu, ut = _utilities()
+        self.mbs, self.name, self.mesh = mbs, name, mesh
+        beam_z = [float(mesh.nodes_z[0])]
+        for element in mesh.elements:
+            z0 = float(mesh.nodes_z[element.node])
+            beam_z += [z0 + element.length * k / divisions for k in range(1, divisions + 1)]
+        euler0 = list(ut.RotationMatrix2EulerParameters(_AXIS_IN_NODE.T))
+        euler_rate = list(ut.AngularVelocity2EulerParameters_t([0.0, 0.0, initial_speed],
+                                                               euler0))
+        self.nodes = [
+            mbs.AddNode(ut.NodeRigidBodyEP(referenceCoordinates=[0.0, 0.0, float(z)] + euler0,
+                                           initialVelocities=[0.0, 0.0, 0.0] + euler_rate))
+            for z in beam_z]
+        for element in mesh.elements:
+            section = beam_section(element.section)
+            for k in range(divisions):
+                first = divisions * element.node + k
+                mbs.AddObject(ut.ObjectBeamGeometricallyExact(
+                    nodeNumbers=[self.nodes[first], self.nodes[first + 1]],
+                    length=element.length / divisions, sectionData=section))
+        self.node_positions = np.array(beam_z)
+        self._mesh_nodes = self.nodes[::divisions]
+        self._hubs: dict[int, int] = {}
+        self._position_markers: dict[int, int] = {}
+        for item in masses:
+            node = self._node(item.position, "rigid mass")
+            mbs.AddObject(ut.ObjectRigidBody(
+                nodeNumber=node, mass=item.mass,
+                inertia=[item.polar, item.diametral, item.diametral, 0.0, 0.0, 0.0],
+                centerOfMass=list(_AXIS_IN_NODE @ [*item.centre, 0.0])))
+        self._exu, self._ut = exu, ut
+
+    def _node(self, z: float, item: str = "station") -> int:
+        return self._mesh_nodes[self.mesh.node_at(z, item)]
+
+    def position_marker(self, z: float) -> int:
+        node = self._node(z)
+        if node not in self._position_markers:
+            self._position_markers[node] = self.mbs.AddMarker(
+                self._ut.MarkerNodePosition(nodeNumber=node))
+        return self._position_markers[node]
+
+    def rigid_marker(self, z: float, offset=(0.0, 0.0, 0.0), rotation=None) -> int:
+        node = self._node(z)
+        frame = _AXIS_IN_NODE @ (np.eye(3) if rotation is None else np.asarray(rotation))
+        if not np.any(offset):
+            return self.mbs.AddMarker(self._ut.MarkerNodeRigid(
+                nodeNumber=node, localHT=self._exu.HT(rotation=frame, translation=[0, 0, 0])))
+        if node not in self._hubs:
+            self._hubs[node] = self.mbs.AddObject(self._ut.ObjectRigidBody(
+                nodeNumber=node, mass=0.0, inertia=[0.0] * 6))
+        return self.mbs.AddMarker(self._ut.MarkerBodyRigid(
+            bodyNumber=self._hubs[node], localHT=self._exu.HT(
+                rotation=frame, translation=list(_AXIS_IN_NODE @ np.asarray(offset, float)))))
+
+    def displacement_sensor(self, z: float) -> int:
+        return self._node_sensor(self._node(z))
+
+    def _node_sensor(self, node: int, output=None) -> int:
+        return self.mbs.AddSensor(self._ut.SensorNode(
+            nodeNumber=node, storeInternal=True,
+            outputVariableType=output or self._exu.OutputVariableType.Displacement))
+
+    def spin_marker(self) -> int:
+        return self.rigid_marker(float(self.mesh.nodes_z[0]))
+
+    def speed_sensor(self) -> int:
+        return self._node_sensor(self.nodes[-1], self._exu.OutputVariableType.AngularVelocity)
+
+    def node_sensors(self) -> list[int]:
+        return [self._node_sensor(node) for node in self.nodes]
+

@@ -1,0 +1,251 @@
+r"""Bearings and joints of the multibody rotor, written once for every body formulation.
+
+Each connector attaches through the body interface of :mod:`rotormbs.mbs.bodies` (a
+position or rigid marker at an axial station), so it works on a beam body and on an FFRF
+body alike.
+
+- **Spring bearing** (diagonal): ``ObjectConnectorCartesianSpringDamper`` to ground with
+  the model's kxx, kyy, cxx, cyy; an AMB without derivative filter contributes its exact PD
+  equivalent k_s + k_i K_p, k_i K_d.
+- **Cross-coupled bearing**: ``ObjectConnectorRigidBodySpringDamper`` to ground with the
+  full 2x2 stiffness and damping; it measures the displacement in the ground marker's
+  frame (rotations unsprung), f = -K d on the rotor.
+- **AMB with derivative filter**: the PD law's stiffness in the bearing, the filtered
+  derivative as a Maxwell branch (:func:`_amb_filter`), exactly the linear filter state.
+- **AMB with current saturation**: the clipped law as a generic ODE2 force with its exact
+  Jacobian (:func:`_saturated_amb`), on a point joined to the body.
+- **Rigid bearing**: a ``GenericJoint`` holding x and y of the section centre.
+- **Axial spring**: at the first flexible bearing, so that the rotor is held axially (the
+  linear model has no axial DOF).
+- **Bolted joint**: ``ObjectConnectorRigidBodySpringDamper`` between the shaft's
+  cross-section, carried rigidly to the contact plane, and the turbo's, with the 6x6
+  stiffness of the contact bed (:func:`joint_connector_stiffness`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..linear.joint import contact_annulus_stiffnesses
+
+__all__ = ["BearingSensors", "add_bearing", "add_bolted_joint", "cross_coupled",
+           "joint_connector_stiffness"]
+
+
+def _utilities():
+    import exudyn
+    import exudyn.utilities as utilities
+
+    return exudyn, utilities
+
+
+@dataclass(frozen=True)
+class BearingSensors:
+    """A bearing's label and the force sensors whose x, y columns sum to its force on
+    the ground (k x convention)."""
+
+    label: str
+    sensors: tuple[int, ...]
+
+
+def cross_coupled(bearing) -> bool:
+    """Whether ``bearing`` has cross-coupled stiffness or damping terms."""
+    return any(getattr(bearing, k) != 0.0 for k in ("kxy", "kyx", "cxy", "cyx"))
+
+
+def joint_connector_stiffness(joint) -> np.ndarray:
+    r"""6x6 stiffness of a bolted joint for a RigidBodySpringDamper in the axis frame
+    (z along the shaft): lateral, lateral, axial, tilt, tilt, torsion.
+
+    Lateral :math:`k_p` and tilt :math:`k_c` are the linear model's
+    (:func:`rotormbs.linear.joint.contact_annulus_stiffnesses`). The multibody bodies also
+    move axially and in torsion, so the same bed of contact springs gives two more terms:
+    a uniform axial separation :math:`\Delta z` stretches every normal spring,
+    :math:`U = \tfrac12 k_f A\,\Delta z^2`; a relative twist :math:`\varphi` moves a point
+    at radius :math:`\rho` by :math:`\rho\varphi` tangentially,
+    :math:`U = \tfrac12 k_q \iint \rho^2 dS\,\varphi^2
+    = \tfrac12 k_q \tfrac{\pi}{2}(R_o^4 - R_i^4)\varphi^2`.
+    """
+    lateral, tilt = contact_annulus_stiffnesses(joint.k_f, joint.k_q, joint.inner_radius,
+                                                joint.outer_radius)
+    area = math.pi * (joint.outer_radius**2 - joint.inner_radius**2)
+    polar = 0.5 * math.pi * (joint.outer_radius**4 - joint.inner_radius**4)
+    return np.diag([lateral, lateral, joint.k_f * area, tilt, tilt, joint.k_q * polar])
+
+
+def add_bolted_joint(mbs, shaft, turbo, joint) -> int:
+    """The bolted joint between the ``shaft`` and ``turbo`` bodies; the shaft's
+    cross-section at ``joint.shaft_position`` is carried rigidly to the contact plane at
+    ``joint.turbo_position``, as in the linear model."""
+    _, ut = _utilities()
+    offset = (0.0, 0.0, joint.turbo_position - joint.shaft_position)
+    return mbs.AddObject(ut.RigidBodySpringDamper(
+        markerNumbers=[shaft.rigid_marker(joint.shaft_position, offset=offset),
+                       turbo.rigid_marker(joint.turbo_position)],
+        stiffness=joint_connector_stiffness(joint), damping=np.zeros((6, 6))))
+
+
+def add_bearing(mbs, ground: int, body, bearing, label: str,
+                axial: tuple[float, float] = (0.0, 0.0)) -> BearingSensors | None:
+    """Connect ``body`` to ``ground`` through ``bearing`` (a model item).
+
+    Parameters
+    ----------
+    mbs, ground
+        The system and its ground object.
+    body
+        The body carrying the bearing's journal (:class:`~rotormbs.mbs.bodies.RotorBody`).
+    bearing
+        The model's bearing.
+    label
+        Its name in outputs.
+    axial
+        Axial stiffness (N/m) and damping (N s/m) this bearing also carries.
+
+    Returns
+    -------
+    BearingSensors or None
+        None for a rigid bearing.
+    """
+    exu, ut = _utilities()
+    z = float(bearing.position)
+    if bearing.type == "rigid":
+        mbs.AddObject(ut.GenericJoint(
+            markerNumbers=[mbs.AddMarker(ut.MarkerBodyRigid(bodyNumber=ground,
+                                                            localPosition=[0.0, 0.0, z])),
+                           body.rigid_marker(z)],
+            constrainedAxes=[1, 1, 0, 0, 0, 0]))
+        return None
+    k, c = np.array(bearing.stiffness_matrix), np.array(bearing.damping_matrix)
+    law = bearing.amb
+    saturated = law is not None and law.saturation_current is not None
+    if saturated:
+        # the law by itself (below); the spring keeps the item's other terms, if any
+        k -= law.equivalent_stiffness * np.eye(2)
+        if law.derivative_filter_time_constant == 0.0:
+            c -= law.equivalent_damping * np.eye(2)
+    k_axial, c_axial = axial
+    if cross_coupled(bearing):
+        stiffness, damping = np.zeros((6, 6)), np.zeros((6, 6))
+        stiffness[:2, :2], damping[:2, :2] = k, c
+        stiffness[2, 2], damping[2, 2] = k_axial, c_axial
+        connector = mbs.AddObject(ut.RigidBodySpringDamper(
+            markerNumbers=[mbs.AddMarker(ut.MarkerBodyRigid(bodyNumber=ground,
+                                                            localPosition=[0.0, 0.0, z])),
+                           body.rigid_marker(z)],
+            stiffness=stiffness, damping=damping))
+        force = exu.OutputVariableType.ForceLocal
+    else:
+        connector = mbs.AddObject(ut.ObjectConnectorCartesianSpringDamper(
+            markerNumbers=[mbs.AddMarker(ut.MarkerBodyPosition(bodyNumber=ground,
+                                                               localPosition=[0.0, 0.0, z])),
+                           body.position_marker(z)],
+            stiffness=[k[0, 0], k[1, 1], k_axial], damping=[c[0, 0], c[1, 1], c_axial]))
+        force = exu.OutputVariableType.Force
+    sensors = [mbs.AddSensor(ut.SensorObject(objectNumber=connector, outputVariableType=force,
+                                             storeInternal=True))]
+    if saturated:
+        sensors.append(mbs.AddSensor(ut.SensorBody(
+            bodyNumber=_saturated_amb(mbs, law, body.position_marker(z), z),
+            outputVariableType=exu.OutputVariableType.Force, storeInternal=True)))
+    elif law is not None and law.derivative_filter_time_constant > 0.0:
+        branch = _amb_filter(mbs, law, body.position_marker(z), ground, z)
+        sensors.append(mbs.AddSensor(ut.SensorObject(
+            objectNumber=branch, outputVariableType=exu.OutputVariableType.Force,
+            storeInternal=True)))
+    return BearingSensors(label, tuple(sensors))
+
+
+def _amb_filter(mbs, law, journal_marker: int, ground: int, z: float) -> int:
+    r"""Derivative roll-off of an AMB as a Maxwell element (exact for the linear law).
+
+    The filtered derivative force :math:`k_i K_d\, s x/(1 + s\tau)` is that of a spring
+    :math:`k_m = k_i K_d/\tau` in series with a damper :math:`c = k_i K_d`: the point u
+    between them obeys :math:`c\dot u = k_m (x - u)`, i.e. :math:`\tau\dot u = x - u`, the
+    linear model's filter state. The point carries a small mass
+    :math:`m = 10^{-4}\tau c` (it must have one): its own pole :math:`-c/m` lies 1e4
+    times beyond the filter's, and it moves the filter pole by a relative 1e-4.
+    Returns the spring connector (its force is the branch's force on the rotor).
+    """
+    _, ut = _utilities()
+    c = law.current_gain * law.kd
+    tau = law.derivative_filter_time_constant
+    point = mbs.AddNode(ut.NodePoint2D(referenceCoordinates=[0.0, 0.0]))
+    mbs.AddObject(ut.ObjectMassPoint2D(nodeNumber=point, mass=1e-4 * tau * c))
+    point_marker = mbs.AddMarker(ut.MarkerNodePosition(nodeNumber=point))
+    branch = mbs.AddObject(ut.ObjectConnectorCartesianSpringDamper(
+        markerNumbers=[point_marker, journal_marker], stiffness=[c / tau, c / tau, 0.0],
+        damping=[0.0, 0.0, 0.0], offset=[0.0, 0.0, z]))
+    ground_marker = mbs.AddMarker(ut.MarkerBodyPosition(bodyNumber=ground,
+                                                        localPosition=[0.0, 0.0, 0.0]))
+    mbs.AddObject(ut.ObjectConnectorCartesianSpringDamper(
+        markerNumbers=[ground_marker, point_marker], stiffness=[0.0, 0.0, 0.0],
+        damping=[c, c, 0.0]))
+    return branch
+
+
+def _saturated_amb(mbs, law, journal_marker: int, z: float) -> int:
+    r"""An AMB whose control current saturates at ``law.saturation_current``.
+
+    The force on the rotor, per axis, is :math:`f = -k_s x - k_i\,\mathrm{sat}(K_p x +
+    K_d w)`, with :math:`w = \dot x` or, with a derivative filter, :math:`w = (x - u)/\tau`,
+    :math:`\tau\dot u = x - u` (the filter acts on the sensor signal, before the
+    amplifier saturates). An ``ObjectGenericODE2`` over a point P joined to the journal (a
+    ``SphericalJoint``) and the filter point u carries the law as a force user function
+    with its exact (piecewise constant) Jacobian, so Newton converges as for a linear law;
+    the filter point obeys :math:`c\dot u = k_m (x - u)` as in :func:`_amb_filter`.
+    Returns the object; its ``Force`` output on P is the bearing force (k x convention).
+    """
+    _, ut = _utilities()
+    k_s, k_i = law.position_stiffness, law.current_gain
+    kp, kd, limit = law.kp, law.kd, law.saturation_current
+    tau = law.derivative_filter_time_constant
+    filtered = tau > 0.0
+    c = k_i * kd
+    k_m = c / tau if filtered else 0.0
+    point = mbs.AddNode(ut.NodePoint(referenceCoordinates=[0.0, 0.0, z]))
+    nodes = [point]
+    masses = [1e-6] * 3
+    if filtered:
+        nodes.append(mbs.AddNode(ut.NodePoint2D(referenceCoordinates=[0.0, 0.0])))
+        masses += [1e-4 * tau * c] * 2
+    n = len(masses)
+
+    def current(q, q_t, axis):
+        x = q[axis]
+        w = (x - q[3 + axis]) / tau if filtered else q_t[axis]
+        return kp * x + kd * w
+
+    def force(mbs_, t, item, q, q_t):
+        f = np.zeros(n)
+        for axis in (0, 1):
+            f[axis] = -k_s * q[axis] - k_i * min(max(current(q, q_t, axis), -limit), limit)
+            if filtered:
+                f[3 + axis] = k_m * (q[axis] - q[3 + axis]) - c * q_t[3 + axis]
+        return f
+
+    def jacobian(mbs_, t, item, q, q_t, f_q, f_v):
+        # -d(force)/dq times f_q, -d(force)/dq_t times f_v
+        j = np.zeros((n, n))
+        for axis in (0, 1):
+            active = float(abs(current(q, q_t, axis)) < limit)
+            if filtered:
+                u = 3 + axis
+                j[axis, axis] = f_q * (k_s + k_i * active * (kp + kd / tau))
+                j[axis, u] = -f_q * k_i * active * kd / tau
+                j[u, axis] = -f_q * k_m
+                j[u, u] = f_q * k_m + f_v * c
+            else:
+                j[axis, axis] = f_q * (k_s + k_i * active * kp) + f_v * k_i * active * kd
+        return j
+
+    law_object = mbs.AddObject(ut.ObjectGenericODE2(
+        nodeNumbers=nodes, massMatrix=np.diag(masses), stiffnessMatrix=np.zeros((n, n)),
+        dampingMatrix=np.zeros((n, n)), forceUserFunction=force,
+        jacobianUserFunction=jacobian))
+    mbs.AddObject(ut.SphericalJoint(markerNumbers=[
+        journal_marker, mbs.AddMarker(ut.MarkerNodePosition(nodeNumber=point))]))
+    return law_object

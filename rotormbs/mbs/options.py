@@ -1,0 +1,99 @@
+"""Choices of the multibody model: body formulations, drive, mesh and reduction sizes."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..errors import AnalysisError
+
+#: Drives: prescribed speed, or motor torque from a speed controller.
+DRIVES = ("speed", "torque")
+
+#: Formulations of the shaft and the turbo body.
+BODY_FORMULATIONS = ("ffrf", "beam")
+
+
+@dataclass(frozen=True)
+class MultibodyOptions:
+    """Choices of the multibody model.
+
+    Parameters
+    ----------
+    shaft, turbo
+        Formulation of the shaft and of the turbo body: ``"beam"`` (geometrically exact
+        beam elements on the linear model's nodes) or ``"ffrf"`` (a flexible body of a
+        revolved Hex8 mesh, reduced by Hurty--Craig--Bampton modes, on a floating frame).
+        ``docs/multibody.md`` says which to use when, with measured accuracy and cost.
+        Blade rows are always geometrically exact beams, clamped to the turbo body
+        whichever its formulation.
+    axial_stiffness
+        Axial spring (N/m) at the first bearing; default: 10x the largest lateral bearing
+        stiffness (the linear model has no axial DOF).
+    drive_frequency_hz
+        Natural frequency of the rotor's polar inertia on the torsional drive spring (Hz);
+        high enough to sit above the lateral modes of interest.
+    drive_damping_ratio
+        Damping ratio of that drive mode.
+    drive
+        ``"speed"``: the speed is prescribed (stiff torsional drive whose angle and speed
+        set points follow the profile); ``"torque"``: a motor whose torque follows a
+        proportional speed controller, T = K (Omega_ref - Omega) with
+        K = J_p 2 pi f_c, so the spin lags a ramp of acceleration a by a / (2 pi f_c).
+    speed_controller_bandwidth_hz
+        f_c of the ``"torque"`` drive (Hz).
+    beam_subdivisions
+        Geometrically exact elements per element of the linear model's mesh. Exudyn's
+        two-node beam interpolates linearly, so it needs finer elements than the linear
+        model's cubic Timoshenko element for the same accuracy.
+    ffrf_circumferential_divisions
+        Cells around the circumference of an FFRF mesh (a multiple of 4, >= 8).
+    ffrf_axial_element_size
+        Largest axial element length of an FFRF mesh (m); default: the body's length / 120.
+    ffrf_eigenmodes
+        Fixed-interface eigenmodes of the HCB basis (more are kept to finish a degenerate
+        pair); six static modes per interface come on top, except the reference one.
+    ffrf_stiffness_damping
+        Stiffness-proportional damping (s) on the FFRF modal coordinates (rotating,
+        internal damping; 0 like the linear model).
+    blade_subdivisions
+        Geometrically exact elements per element of a blade row (``elements`` in the
+        model file), for the same reason as ``beam_subdivisions``. Measured on the pump
+        model at rest, coupled blade-row modes vs the linear model: +0.9 % with 1,
+        +0.15 % with 2 (the default), -0.06 % with 4.
+    """
+
+    axial_stiffness: float | None = None
+    drive_frequency_hz: float = 400.0
+    drive_damping_ratio: float = 0.7
+    drive: str = "speed"
+    speed_controller_bandwidth_hz: float = 5.0
+    beam_subdivisions: int = 4
+    shaft: str = "beam"
+    turbo: str = "beam"
+    ffrf_circumferential_divisions: int = 16
+    ffrf_axial_element_size: float | None = None
+    ffrf_eigenmodes: int = 12
+    ffrf_stiffness_damping: float = 0.0
+    blade_subdivisions: int = 2
+
+    def __post_init__(self):
+        if self.drive not in DRIVES:
+            raise AnalysisError(f"multibody options: drive must be one of "
+                                f"{', '.join(DRIVES)}, got {self.drive!r}")
+        if not self.speed_controller_bandwidth_hz > 0:
+            raise AnalysisError("multibody options: speed_controller_bandwidth_hz must be "
+                                f"positive, got {self.speed_controller_bandwidth_hz:g} Hz")
+        for name in ("shaft", "turbo"):
+            if getattr(self, name) not in BODY_FORMULATIONS:
+                raise AnalysisError(f"multibody options: {name} must be one of "
+                                    f"{', '.join(BODY_FORMULATIONS)}, got "
+                                    f"{getattr(self, name)!r}")
+        for name in ("beam_subdivisions", "blade_subdivisions"):
+            value = getattr(self, name)
+            if not (isinstance(value, int) and value >= 1):
+                raise AnalysisError(f"multibody options: {name} must be a whole number "
+                                    f">= 1, got {value!r}")
+
+    def formulation(self, body: str) -> str:
+        """Formulation of the body called ``body`` (``"shaft"`` or the turbo's name)."""
+        return self.shaft if body == "shaft" else self.turbo

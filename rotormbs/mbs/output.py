@@ -1,0 +1,153 @@
+"""Run-up results on disk: NPZ, CSV, JSON, plots, and a script that replays the solution file.
+
+Every file is written atomically (:mod:`rotormbs.export`), so an interrupted run never
+leaves a half file that looks whole.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .runup import RunupResult
+
+__all__ = ["REPLAY_SCRIPT", "default_step", "run_to_folder", "write_runup"]
+
+
+def default_step(profile) -> float:
+    """Default time step (s) of a run-up: 1/40 of a revolution at the top speed, at most
+    1 ms."""
+    return min(1e-3, 1.0 / (40.0 * max(profile.top_speed / (2 * math.pi), 1.0)))
+
+
+def run_to_folder(model, model_path: str, profile, duration: float, out_dir, *,
+                  step: float | None = None, stations: tuple[float, ...] = (),
+                  options=None, progress: bool = True) -> tuple[RunupResult, list]:
+    """Run a run-up of ``model`` and write every output into ``out_dir``.
+
+    The files of :func:`write_runup`, with the linear model's steady unbalance orbit over
+    the run's speed range on the amplitude plot, the solution file ``solution.sol`` (written
+    under a temporary name and renamed once the run has ended, complete or not) with its
+    ``replay.py``, and ``animation.gif``. Returns the result and the files written.
+    """
+    import os
+    import tempfile
+    from pathlib import Path
+
+    from ..linear.response import unbalance_response
+    from ..plot_runup import write_animation
+    from .runup import simulate_runup
+    from .settings import IntegratorSettings
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    handle, partial = tempfile.mkstemp(prefix=".solution.", suffix=".sol", dir=out)
+    os.close(handle)
+    try:
+        result = simulate_runup(model, profile, duration,
+                                IntegratorSettings(step=step or default_step(profile)),
+                                stations=stations, options=options, progress=progress,
+                                solution_file=partial, node_sensors=True)
+        solution = out / "solution.sol"
+        os.replace(partial, solution)
+    finally:
+        Path(partial).unlink(missing_ok=True)
+    linear = None
+    if model.unbalances and len(result.speed):
+        speeds = np.linspace(max(float(result.speed.min()), 1.0), float(result.speed.max()),
+                             200)
+        linear = {float(z): (speeds, unbalance_response(model, speeds, float(z))
+                             .major_semi_axis) for z in result.stations}
+    written = write_runup(result, out, model_path, str(solution), linear=linear)
+    written.append(solution)
+    if len(result.time) > 1:
+        written.append(out / "animation.gif")
+        write_animation(result, written[-1])
+    return result, written
+
+
+REPLAY_SCRIPT = '''"""Replay this run-up in Exudyn's SolutionViewer (needs a display with OpenGL).
+
+    python replay.py
+
+Rebuilds the multibody system from the model file and loads the solution file beside
+this script. Written by `rotormbs runup`.
+"""
+
+from pathlib import Path
+
+import exudyn.utilities as utilities
+from exudyn.interactive import SolutionViewer
+
+import rotormbs
+from rotormbs.mbs.options import MultibodyOptions
+from rotormbs.mbs.system import build_multibody
+
+HERE = Path(__file__).resolve().parent
+model = rotormbs.load_model({model_path!r})
+rotor = build_multibody(model, stations={stations!r},
+                        options=MultibodyOptions(shaft={shaft!r}, turbo={turbo!r}))
+rotor.mbs.Assemble()
+solution = utilities.LoadSolutionFile(str(HERE / {solution!r}), safeMode=True)
+SolutionViewer(rotor.mbs, solution)
+'''
+
+
+def write_runup(result: RunupResult, out_dir, model_path: str = "",
+                solution_file: str | None = None, linear=None) -> list:
+    """Write runup.npz, runup.csv, runup.json and the two PNGs into ``out_dir``.
+
+    Each file is written atomically. ``solution_file`` (already complete) gets a
+    ``replay.py`` beside it; ``linear`` is passed to the amplitude plot.
+    """
+    from pathlib import Path
+
+    from ..export import write_atomic, write_json, write_text
+    from ..plot_runup import plot_amplitude_vs_speed, plot_waterfall
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    arrays = {
+        "time_s": result.time, "speed_rad_s": result.speed, "station_z_m": result.stations,
+        "x_m": result.x, "y_m": result.y,
+        "bearing_force_x_N": result.bearing_force_x, "bearing_force_y_N": result.bearing_force_y,
+        "bearing_labels": np.array(result.bearing_labels, dtype=str),
+        "blade_tip_deflection_m": result.blade_tip_deflection,
+        "blade_labels": np.array(result.blade_labels, dtype=str),
+    }
+
+    def save_npz(path):
+        with open(path, "wb") as handle:
+            np.savez_compressed(handle, **arrays)
+
+    written.append(write_atomic(out / "runup.npz", save_npz))
+    header = ["time_s", "speed_rpm"]
+    header += [f"x_{z:g}m_m" for z in result.stations] + [f"y_{z:g}m_m" for z in result.stations]
+    header += [f"Fx_{b}_N" for b in result.bearing_labels]
+    header += [f"Fy_{b}_N" for b in result.bearing_labels]
+    header += [f"tip_{b}_m" for b in result.blade_labels]
+    table = np.column_stack([result.time, result.speed * 30 / math.pi, result.x, result.y,
+                             result.bearing_force_x, result.bearing_force_y,
+                             result.blade_tip_deflection.reshape(len(result.time), -1)])
+
+    def save_csv(path):
+        np.savetxt(path, table, delimiter=",", header=",".join(h.replace(",", ";")
+                                                              for h in header),
+                   comments="", fmt="%.9g")
+
+    written.append(write_atomic(out / "runup.csv", save_csv))
+    written.append(write_json(out / "runup.json", result.summary()))
+    if len(result.time) > 1:
+        written.append(out / "amplitude_vs_speed.png")
+        plot_amplitude_vs_speed(result, written[-1], linear=linear)
+        main_station = int(np.argmax(np.max(result.orbit_radius, axis=0)))
+        written.append(out / "waterfall.png")
+        plot_waterfall(result, main_station, written[-1])
+    if solution_file is not None and Path(solution_file).exists():
+        written.append(write_text(out / "replay.py", REPLAY_SCRIPT.format(
+            model_path=str(Path(model_path).resolve()),
+            stations=tuple(float(z) for z in result.stations),
+            solution=Path(solution_file).name, shaft=result.shaft, turbo=result.turbo or "beam")))
+    return written

@@ -1,0 +1,211 @@
+r"""A rotor model file as an Exudyn multibody system, assembled from its parts.
+
+:func:`build_multibody` turns a :class:`~rotormbs.model.RotorModel` into an Exudyn
+``MainSystem``:
+
+1. the bodies, each in the formulation its options ask for
+   (:class:`~rotormbs.mbs.options.MultibodyOptions` ``shaft`` and ``turbo``): geometrically
+   exact beams on the linear model's nodes (:mod:`rotormbs.mbs.bodies.beam`) or a reduced
+   flexible body on a floating frame (:mod:`rotormbs.mbs.bodies.ffrf`), with their rigid
+   masses (disks, unbalances);
+2. the bolted joints between shaft and turbo and the blade rows on the turbo
+   (:mod:`rotormbs.mbs.connectors`, :mod:`rotormbs.mbs.blades`);
+3. the bearings, with the axial spring at the first flexible one;
+4. the drive (:mod:`rotormbs.mbs.drive`) and the sensors.
+
+Steps 2-4 use only the body interface of :mod:`rotormbs.mbs.bodies`, so every connector
+works on both formulations. Both formulations take their stations from the linear
+model's mesher (:func:`rotormbs.linear.assembly.model_mesh`), never its matrices.
+``docs/multibody.md`` says which formulation to use when, with measured accuracy and cost.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import partial
+
+import numpy as np
+
+from ..linear.assembly import model_mesh, model_stations
+from ..model import RotorModel
+from .blades import add_blade_row
+from .bodies import outer_radius_at, rigid_masses, rotor_mass, rotor_polar_inertia
+from .connectors import BearingSensors, add_bearing, add_bolted_joint
+from .drive import add_drive, drive_constants
+from .options import MultibodyOptions
+
+__all__ = ["MultibodyRotor", "build_multibody", "natural_frequencies_at_rest"]
+
+
+@dataclass(eq=False)
+class MultibodyRotor:
+    """An assembled Exudyn system and the handles a run needs.
+
+    Attributes
+    ----------
+    model, options
+        What it was built from.
+    system_container, mbs
+        Exudyn's system container and main system.
+    bodies
+        The rotor bodies by name (``"shaft"``, the turbo's name).
+    ground
+        The ground object.
+    drive
+        The drive connector (:func:`rotormbs.mbs.drive.follow_profile` sets it).
+    polar_inertia
+        The whole rotor's polar moment of inertia (kg m^2).
+    station_sensors, station_markers
+        Per recorded shaft station (m): its displacement sensor and position marker.
+    bearing_sensors
+        Force sensors of every flexible bearing.
+    speed_sensor
+        The shaft's angular velocity (column 3: about z, rad/s).
+    node_sensors, nodes_z
+        Displacement sensors along the shaft and their stations (m), if asked for.
+    blade_sensors
+        Per blade row: label, root node sensor and tip node sensor of its first group.
+    """
+
+    model: RotorModel
+    options: MultibodyOptions
+    system_container: object
+    mbs: object
+    bodies: dict
+    ground: int
+    drive: int = -1
+    polar_inertia: float = 0.0
+    station_sensors: dict[float, int] = field(default_factory=dict)
+    station_markers: dict[float, int] = field(default_factory=dict)
+    bearing_sensors: list[BearingSensors] = field(default_factory=list)
+    speed_sensor: int = -1
+    node_sensors: list[int] = field(default_factory=list)
+    nodes_z: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    blade_sensors: list[tuple[str, int, int]] = field(default_factory=list)
+
+    @property
+    def shaft(self) -> str:
+        """Formulation of the shaft body."""
+        return self.bodies["shaft"].formulation
+
+    def add_lateral_load(self, station: float) -> int:
+        """A force load (N, global axes) at a recorded shaft station (m), zero until set
+        with ``mbs.SetLoadParameter(load, "loadVector", ...)``."""
+        import exudyn.utilities as ut
+
+        return self.mbs.AddLoad(ut.LoadForceVector(markerNumber=self.station_markers[station],
+                                                   loadVector=[0.0, 0.0, 0.0]))
+
+
+def _body(mbs, name: str, sections, start: float, mesh, masses, interfaces, stations,
+          options: MultibodyOptions, initial_speed: float):
+    if options.formulation(name) == "ffrf":
+        from .bodies.ffrf import FFRFBody
+
+        return FFRFBody(mbs, name, sections, start, masses, interfaces, stations, options,
+                        initial_speed)
+    from .bodies.beam import BeamBody
+
+    return BeamBody(mbs, name, mesh, masses, options.beam_subdivisions, initial_speed)
+
+
+def build_multibody(
+    model: RotorModel,
+    stations: tuple[float, ...] = (),
+    options: MultibodyOptions | None = None,
+    initial_speed: float = 0.0,
+    node_sensors: bool = False,
+) -> MultibodyRotor:
+    """Build the Exudyn system of ``model``.
+
+    Parameters
+    ----------
+    model
+        The rotor.
+    stations
+        Shaft positions (m) whose displacements are recorded (disks, bearings,
+        unbalances and joints always are).
+    options
+        Formulation choices.
+    initial_speed
+        Spin (rad/s) of every body at t = 0.
+    node_sensors
+        Also record the displacement along the whole shaft (for animations).
+    """
+    import exudyn as exu
+    import exudyn.utilities as ut
+
+    options = options or MultibodyOptions()
+    recorded = sorted(set(model_stations(model)) | {float(s) for s in stations})
+    meshes = model_mesh(model, recorded)
+    system_container = exu.SystemContainer()
+    mbs = system_container.AddSystem()
+
+    shaft_masses = rigid_masses(model.disks, model.unbalances,
+                                partial(outer_radius_at, model.shaft, 0.0), model.length)
+    shaft_interfaces = ([(b.position, False) for b in model.bearings]
+                        + [(j.shaft_position, True) for j in model.joints])
+    shaft = _body(mbs, "shaft", model.shaft, 0.0, meshes.body("shaft").mesh, shaft_masses,
+                  shaft_interfaces, recorded, options, initial_speed)
+    ground = mbs.AddObject(ut.ObjectGround())
+    rotor = MultibodyRotor(model=model, options=options, system_container=system_container,
+                           mbs=mbs, bodies={"shaft": shaft}, ground=ground,
+                           polar_inertia=rotor_polar_inertia(model))
+
+    if model.turbo is not None:
+        turbo_model = model.turbo
+        turbo_interfaces = ([(j.turbo_position, True) for j in model.joints]
+                            + [(row.position, True) for row in model.blade_rows])
+        turbo = _body(mbs, turbo_model.name, turbo_model.sections, turbo_model.start,
+                      meshes.body(turbo_model.name).mesh,
+                      rigid_masses(turbo_model.disks, (), turbo_model.outer_radius_at,
+                                   turbo_model.length),
+                      turbo_interfaces, (), options, initial_speed)
+        rotor.bodies[turbo_model.name] = turbo
+        for joint in model.joints:
+            add_bolted_joint(mbs, shaft, turbo, joint)
+        for number, row in enumerate(model.blade_rows, start=1):
+            root, tip = add_blade_row(mbs, row, turbo, options.blade_subdivisions,
+                                      initial_speed)[0]
+            rotor.blade_sensors.append((row.name or f"blade row {number}", *(
+                mbs.AddSensor(ut.SensorNode(
+                    nodeNumber=n, outputVariableType=exu.OutputVariableType.Displacement,
+                    storeInternal=True)) for n in (root, tip))))
+
+    lateral = [max(b.stiffness_matrix[0][0], b.stiffness_matrix[1][1]) for b in model.bearings]
+    axial = options.axial_stiffness or 10.0 * max(lateral + [1e6])
+    axial_pending = True
+    for number, bearing in enumerate(model.bearings, start=1):
+        carries = axial_pending and bearing.type != "rigid"
+        sensors = add_bearing(mbs, ground, shaft, bearing, bearing.name or f"bearing {number}",
+                              axial=(axial, 0.2 * np.sqrt(axial * rotor_mass(model)))
+                              if carries else (0.0, 0.0))
+        axial_pending = axial_pending and not carries
+        if sensors is not None:
+            rotor.bearing_sensors.append(sensors)
+
+    rotor.drive = add_drive(mbs, ground, shaft.spin_marker(),
+                            *drive_constants(rotor.polar_inertia, options), initial_speed)
+    for z in recorded:
+        rotor.station_markers[z] = shaft.position_marker(z)
+        rotor.station_sensors[z] = shaft.displacement_sensor(z)
+    rotor.speed_sensor = shaft.speed_sensor()
+    if node_sensors:
+        rotor.node_sensors = shaft.node_sensors()
+        rotor.nodes_z = np.asarray(shaft.node_positions)
+    return rotor
+
+
+def natural_frequencies_at_rest(model: RotorModel,
+                                options: MultibodyOptions | None = None) -> np.ndarray:
+    """Undamped natural frequencies (rad/s, ascending) of the multibody system at rest.
+
+    Exudyn linearises the assembled system (``ComputeODE2Eigenvalues``, mass and stiffness
+    only; constraints eliminated); at rest the linearisation has no frame mixing, which
+    makes it a sound check of the multibody model against the linear one.
+    """
+    rotor = build_multibody(model, options=options)
+    rotor.mbs.Assemble()
+    values, _ = rotor.mbs.ComputeODE2Eigenvalues(computeComplexEigenvalues=False,
+                                                 useAbsoluteValues=True)
+    return np.sort(np.sqrt(np.abs(values)))

@@ -1,0 +1,54 @@
+"""Validation figures: the linear Campbell diagram with the identified multibody poles, and
+the FRF of both models (they read check data and compute no physics)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .units import rad_s_to_hz, rad_s_to_rpm
+
+
+def plot_overlay(diagram, overlay, path, title):
+    from .plot import _figure, save_figure
+
+    figure, axes = _figure()
+    rpm = rad_s_to_rpm(diagram.speeds_rad_s)
+    for k in range(diagram.eigenvalues.shape[1]):
+        axes.plot(rpm, rad_s_to_hz(diagram.damped_frequency_rad_s[:, k]), color="0.6", lw=1,
+                  label="linear model" if k == 0 else None)
+    shown = set()
+    for speed, found in overlay:
+        for w in found:
+            kind = "forward" if w > 0 else "backward"
+            color = "tab:red" if w > 0 else "tab:blue"
+            if abs(w) <= 1.3 * np.max(diagram.damped_frequency_rad_s):
+                axes.plot(rad_s_to_rpm(speed), rad_s_to_hz(abs(w)), "o", mfc="none",
+                          color=color, label=None if kind in shown else
+                          f"multibody, identified {kind}")
+                shown.add(kind)
+    axes.set_xlabel("rotor speed (rpm)")
+    axes.set_ylabel("damped natural frequency (Hz)")
+    axes.set_title(title)
+    axes.grid(alpha=0.3)
+    axes.legend(fontsize=8)
+    save_figure(figure, path)
+
+
+def plot_frf_overlay(data, speed, path, title):
+    from .plot import _figure, save_figure
+
+    omegas, linear, measured, sigma = data
+    figure, (top, bottom) = _figure(rows=2, height=5.5)
+    hz = rad_s_to_hz(omegas)
+    top.semilogy(hz, np.abs(linear), label="linear model")
+    top.semilogy(hz, np.abs(measured), "--", label="multibody, kicked transient")
+    top.set_ylabel("|x/F| on s = sigma + i w (m/N)")
+    top.set_title(f"{title} (sigma = {sigma:.3g} 1/s, {rad_s_to_rpm(speed):.0f} rpm)")
+    top.legend(fontsize=8)
+    top.grid(alpha=0.3, which="both")
+    bottom.plot(hz, np.degrees(np.angle(linear)))
+    bottom.plot(hz, np.degrees(np.angle(measured)), "--")
+    bottom.set_ylabel("phase (deg)")
+    bottom.set_xlabel("frequency (Hz)")
+    bottom.grid(alpha=0.3)
+    save_figure(figure, path)
