@@ -59,6 +59,101 @@ def test_pump_standstill_frequencies_match_linear_model(pump):
     np.testing.assert_allclose(nearest, linear, rtol=5e-3)
 
 
+def test_joint_ring_of_point_springs_has_the_bed_stiffness(pump):
+    """The multibody joint's ring of point springs (each with its normal and shear
+    stiffness at its point p_k) has, for small relative rigid motions u + theta x p, the
+    6x6 stiffness sum_k B_k^T K_k B_k with B_k = [I, -skew(p_k)]: exactly the contact
+    bed's (joint_connector_stiffness), cross terms zero."""
+    import math
+
+    from rotormbs.mbs.connectors import JOINT_POINTS, joint_connector_stiffness, joint_ring
+
+    joint = pump.joints[0]
+    radius, normal, shear = joint_ring(joint)
+    stiffness = np.zeros((6, 6))
+    for k in range(JOINT_POINTS):
+        angle = math.pi / 4 + 2 * math.pi * k / JOINT_POINTS
+        x, y = radius * math.cos(angle), radius * math.sin(angle)
+        cross = np.array([[0.0, 0.0, -y], [0.0, 0.0, x], [y, -x, 0.0]])  # theta -> theta x p
+        b = np.hstack([np.eye(3), cross])  # d = u + theta x p
+        stiffness += b.T @ np.diag([shear, shear, normal]) @ b
+    np.testing.assert_allclose(stiffness, joint_connector_stiffness(joint), rtol=1e-12,
+                               atol=1e-9 * np.max(stiffness))
+
+
+#: Linear modes (0-based, of the 18 below 1.7 kHz) whose 3-D bodies are not beams: the
+#: thrust disk rocking on its 18 mm stub (1256 Hz) and the turbo rocking on its joint and
+#: the shaft's neck (1638 Hz).
+THRUST_DISK, TURBO_ROCKING = [14, 15], [16, 17]
+
+
+@pytest.mark.exudyn
+@pytest.mark.parametrize("shaft, turbo, divisions", [
+    ("ffrf", "beam", 12), ("beam", "ffrf", 8), ("ffrf", "ffrf", 12)])
+def test_pump_standstill_with_ffrf_bodies(pump, shaft, turbo, divisions):
+    """The pump rotor with its shaft, its turbo or both as FFRF bodies (revolved Hex8
+    meshes of 8 or 12 cells around, HCB-reduced; blades still geometrically exact beams,
+    clamped to the FFRF turbo's blade-row interfaces; the bolted joint a ring of point
+    springs between the bodies): the 18 undamped frequencies at rest against the linear
+    model within 1 %, but for the pairs where the 3-D body is not a beam.
+
+    - The thrust disk sits on an 18 mm stub (length 30 mm) that steps up to the 50 mm
+      shaft; a 3-D body has the flexibility of that step's root, which beam theory (plane
+      sections up to the step) lacks. The FFRF shaft puts the pair 1.5-3.5 % below the
+      linear model, moving away from it under refinement (measured -2.25 % with 8 cells,
+      -2.85 % with 16, -3.0 % with 16 and a three times finer axial mesh): a property of
+      the model, not a discretisation error. Timoshenko vs Rayleigh beam theory move it by
+      0.4 % only, so beam theory itself cannot decide it.
+    - With both bodies FFRF, the turbo rocking on its joint comes out within 2 % (measured
+      +1.05 % with 12 and 16 cells: converged) for the same reason at the joint's planes.
+    """
+    from rotormbs.mbs.options import MultibodyOptions
+    from rotormbs.mbs.system import natural_frequencies_at_rest
+
+    linear = rotormbs.modal(conservative(pump), 0.0, 24).natural_frequency_rad_s
+    linear = linear[linear < 2 * np.pi * 1700.0]
+    multibody = natural_frequencies_at_rest(pump, MultibodyOptions(
+        shaft=shaft, turbo=turbo, ffrf_circumferential_divisions=divisions))
+    nearest = np.array([multibody[np.argmin(np.abs(multibody - w))] for w in linear])
+    local = (THRUST_DISK if shaft == "ffrf" else []) + (
+        TURBO_ROCKING if shaft == turbo == "ffrf" else [])
+    beams = [k for k in range(len(linear)) if k not in local]
+    assert len(linear) == 18
+    np.testing.assert_allclose(nearest[beams], linear[beams], rtol=1e-2)
+    if shaft == "ffrf":
+        thrust = linear[THRUST_DISK[0]]
+        below = multibody[(multibody > 0.965 * thrust) & (multibody < 0.985 * thrust)]
+        assert len(below) == 2, below / thrust
+    if shaft == turbo == "ffrf":
+        np.testing.assert_allclose(nearest[TURBO_ROCKING], linear[TURBO_ROCKING], rtol=2e-2)
+
+
+@pytest.mark.exudyn
+@pytest.mark.slow
+@pytest.mark.parametrize("shaft, turbo", [
+    ("beam", "beam"), ("ffrf", "beam"), ("beam", "ffrf"), ("ffrf", "ffrf")])
+def test_pump_unbalance_orbit_at_speed_with_every_formulation(pump, shaft, turbo):
+    """The pump with its G 2.5 unbalance spinning at a constant 18,000 rpm from t = 0 (the
+    blades started stretched), every combination of shaft and turbo formulation (FFRF on
+    12 cells around): after 0.1 s (six decay times of the AMB modes) the orbit at the turbo
+    flange has the linear steady unbalance response's semi-axes within 2 %."""
+    from rotormbs.mbs.options import MultibodyOptions
+    from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
+
+    speed, duration, station = rotormbs.rpm_to_rad_s(18000.0), 0.1, 0.41
+    profile = SpeedProfile(kind="ramp", final_speed=speed, start_speed=speed, ramp_time=1e-9)
+    result = simulate_runup(pump, profile, duration, IntegratorSettings(step=8e-5),
+                            stations=(station,), progress=False,
+                            options=MultibodyOptions(shaft=shaft, turbo=turbo,
+                                                     ffrf_circumferential_divisions=12))
+    assert result.complete, result.message
+    k = int(np.argmin(np.abs(result.stations - station)))
+    tail = result.time > duration - 2 * 2 * np.pi / speed
+    measured = [0.5 * np.ptp(v[tail, k]) for v in (result.x, result.y)]
+    linear = rotormbs.unbalance_response(pump, [speed], station)
+    np.testing.assert_allclose(measured, [abs(linear.x[0]), abs(linear.y[0])], rtol=2e-2)
+
+
 @pytest.mark.exudyn
 def test_pump_runup_records_blade_tips_and_amb_forces(tmp_path, pump):
     """A short pump run-up through the CLI writes a blade tip deflection per row (summary,
@@ -106,6 +201,7 @@ def test_blade_groups_add_no_unbalance(pump):
 
 
 @pytest.mark.exudyn
+@pytest.mark.slow
 def test_bending_and_blade_row_modes_at_rated_speed_match_linear(pump):
     """Centrifugal stiffening of the blades at 36,000 rpm, two ways: the linear model's
     K_c matrix (multi-blade coordinates) and the geometrically exact blade beams' own

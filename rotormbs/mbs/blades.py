@@ -3,9 +3,10 @@ r"""Blade rows of the multibody rotor: geometrically exact beams clamped to the 
 One beam per circumferential group (the group's blades' section stiffness and mass
 summed; every blade its own group if the row has none), radial at the group's angle, flap
 bending along the shaft axis, lag and torsion with the blade's own rectangle
-(:func:`blade_section`). Its root node is clamped by a ``GenericJoint`` on all six axes to
-a rigid marker of the turbo body at the root radius, whichever the turbo's formulation
-(on an FFRF turbo the marker is the rigid motion of the blade row's interface plane). The
+(:func:`blade_section`). Its root node is clamped to the turbo body's cross-section at the
+root radius, whichever the turbo's formulation (``clamp`` of
+:mod:`rotormbs.mbs.bodies`: a six-axis joint on a beam turbo; on an FFRF turbo the same
+joint to a small hub held to the blade row's interface plane by point springs). The
 centrifugal stiffening comes from the beam's nonlinear strain: no matrix is added. Any
 three or more groups give the linear model's one-nodal-diameter coupling with the shaft
 (the only blade motion it keeps); the multibody model also has the other nodal-diameter
@@ -116,10 +117,7 @@ def add_blade_row(mbs, row, turbo, subdivisions: int, initial_speed: float) -> l
         for k in range(n_elements):
             mbs.AddObject(ut.ObjectBeamGeometricallyExact(
                 nodeNumbers=[nodes[k], nodes[k + 1]], length=h, sectionData=section))
-        root = turbo.rigid_marker(row.position, offset=tuple(row.root_radius * radial),
-                                  rotation=frame)
-        mbs.AddObject(ut.GenericJoint(
-            markerNumbers=[root, mbs.AddMarker(ut.MarkerNodeRigid(nodeNumber=nodes[0]))],
-            constrainedAxes=[1] * 6))
+        turbo.clamp(nodes[0], row.position, tuple(row.root_radius * radial), frame,
+                    stiffness=row.material.E * row.area * row.blades / h)
         ends.append((nodes[0], nodes[-1]))
     return ends

@@ -17,9 +17,9 @@ body alike.
 - **Rigid bearing**: a ``GenericJoint`` holding x and y of the section centre.
 - **Axial spring**: at the first flexible bearing, so that the rotor is held axially (the
   linear model has no axial DOF).
-- **Bolted joint**: ``ObjectConnectorRigidBodySpringDamper`` between the shaft's
-  cross-section, carried rigidly to the contact plane, and the turbo's, with the 6x6
-  stiffness of the contact bed (:func:`joint_connector_stiffness`).
+- **Bolted joint**: a ring of point springs between the shaft's cross-section, carried
+  rigidly to the contact plane, and the turbo's, with exactly the 6x6 stiffness of the
+  contact bed (:func:`joint_ring`, :func:`joint_connector_stiffness`).
 """
 
 from __future__ import annotations
@@ -32,7 +32,7 @@ import numpy as np
 from ..linear.joint import contact_annulus_stiffnesses
 
 __all__ = ["BearingSensors", "add_bearing", "add_bolted_joint", "cross_coupled",
-           "joint_connector_stiffness"]
+           "joint_connector_stiffness", "joint_ring"]
 
 
 def _utilities():
@@ -76,16 +76,50 @@ def joint_connector_stiffness(joint) -> np.ndarray:
     return np.diag([lateral, lateral, joint.k_f * area, tilt, tilt, joint.k_q * polar])
 
 
-def add_bolted_joint(mbs, shaft, turbo, joint) -> int:
-    """The bolted joint between the ``shaft`` and ``turbo`` bodies; the shaft's
-    cross-section at ``joint.shaft_position`` is carried rigidly to the contact plane at
-    ``joint.turbo_position``, as in the linear model."""
+#: Point springs of the bolted joint's ring (a multiple of 4 keeps it on node angles of
+#: the revolved meshes).
+JOINT_POINTS = 4
+
+
+def joint_ring(joint) -> tuple[float, float, float]:
+    r"""Radius (m), normal and shear stiffness (N/m) of each of the :data:`JOINT_POINTS`
+    point springs that stand for the bolted joint's bed of contact springs.
+
+    A ring of :math:`N \ge 3` equally spaced points at radius
+    :math:`\rho = \sqrt{(R_o^2 + R_i^2)/2}`, each with normal stiffness
+    :math:`k_n = k_f A/N` and shear stiffness :math:`k_s = k_q A/N` (A the annulus area),
+    has exactly the bed's six stiffnesses (:func:`joint_connector_stiffness`): lateral
+    :math:`N k_s = k_q A = k_p`, axial :math:`N k_n = k_f A`, tilt
+    :math:`k_n \sum_k \rho^2\cos^2\theta_k = N k_n \rho^2/2 = \tfrac14 k_f\pi(R_o^4-R_i^4)
+    = k_c`, torsion :math:`N k_s\rho^2 = k_q\tfrac{\pi}{2}(R_o^4-R_i^4)`: the ring is a
+    quadrature of the bed that is exact for rigid relative motions.
+    """
+    area = math.pi * (joint.outer_radius**2 - joint.inner_radius**2)
+    radius = math.sqrt(0.5 * (joint.outer_radius**2 + joint.inner_radius**2))
+    return radius, joint.k_f * area / JOINT_POINTS, joint.k_q * area / JOINT_POINTS
+
+
+def add_bolted_joint(mbs, shaft, turbo, joint) -> list[int]:
+    """The bolted joint between the ``shaft`` and ``turbo`` bodies as a ring of point
+    springs (:func:`joint_ring`) in the contact plane at ``joint.turbo_position``; the
+    shaft's cross-section at ``joint.shaft_position`` is carried rigidly there, as in the
+    linear model. Each spring is a ``CartesianSpringDamper`` between a point of each
+    body's cross-section: position markers only, so no rotation of a flexible body's
+    interface enters (a rotational ``RigidBodySpringDamper`` on an FFRF interface marker
+    made the pump rotor with an FFRF shaft diverge within milliseconds at 36,000 rpm).
+    Returns the springs."""
     _, ut = _utilities()
-    offset = (0.0, 0.0, joint.turbo_position - joint.shaft_position)
-    return mbs.AddObject(ut.RigidBodySpringDamper(
-        markerNumbers=[shaft.rigid_marker(joint.shaft_position, offset=offset),
-                       turbo.rigid_marker(joint.turbo_position)],
-        stiffness=joint_connector_stiffness(joint), damping=np.zeros((6, 6))))
+    radius, normal, shear = joint_ring(joint)
+    lift = joint.turbo_position - joint.shaft_position
+    springs = []
+    for k in range(JOINT_POINTS):
+        angle = math.pi / 4 + 2 * math.pi * k / JOINT_POINTS
+        x, y = radius * math.cos(angle), radius * math.sin(angle)
+        springs.append(mbs.AddObject(ut.ObjectConnectorCartesianSpringDamper(
+            markerNumbers=[shaft.point_marker(joint.shaft_position, (x, y, lift)),
+                           turbo.point_marker(joint.turbo_position, (x, y, 0.0))],
+            stiffness=[shear, shear, normal], damping=[0.0, 0.0, 0.0])))
+    return springs
 
 
 def add_bearing(mbs, ground: int, body, bearing, label: str,

@@ -143,8 +143,11 @@ def build_multibody(
 
     shaft_masses = rigid_masses(model.disks, model.unbalances,
                                 partial(outer_radius_at, model.shaft, 0.0), model.length)
+    # An FFRF shaft carries the joint's contact plane itself (its points are interface
+    # points there); a beam shaft carries it rigidly from the joint's shaft node.
+    joint_plane = "turbo_position" if options.shaft == "ffrf" else "shaft_position"
     shaft_interfaces = ([(b.position, False) for b in model.bearings]
-                        + [(j.shaft_position, True) for j in model.joints])
+                        + [(getattr(j, joint_plane), True) for j in model.joints])
     shaft = _body(mbs, "shaft", model.shaft, 0.0, meshes.body("shaft").mesh, shaft_masses,
                   shaft_interfaces, recorded, options, initial_speed)
     ground = mbs.AddObject(ut.ObjectGround())

@@ -12,8 +12,12 @@ Bearings, joints, blade rows, the drive and the sensors see only what both provi
   ``offset`` (m) from its centre and turned by ``rotation``, both in the *axis frame* of the
   section: :math:`z` along the shaft axis, :math:`x, y` turning with the body (at t = 0
   the global axes);
-- ``displacement_sensor(z)``: a sensor whose columns 1-3 are the section centre's
-  displacement :math:`(x, y, z)` (m) in global axes;
+- ``point_marker(z, offset)``: a position marker at a point carried by the cross-section
+  (the bolted joint's springs);
+- ``clamp(node, z, offset, rotation, stiffness)``: a rigid node (a blade root) clamped to
+  the cross-section;
+- ``displacement_sensor(z)``: a sensor whose columns 1-2 are the section centre's lateral
+  displacement :math:`(x, y)` (m) in global axes;
 - ``spin_marker()`` and ``speed_sensor()``: where the drive acts and what measures the spin
   (column 3 of the sensor: the angular velocity about :math:`z`, rad/s);
 - ``node_positions`` and ``node_sensors()``: stations along the body and their
@@ -78,6 +82,10 @@ class RotorBody(Protocol):
     def position_marker(self, z: float) -> int: ...
 
     def rigid_marker(self, z: float, offset=(0.0, 0.0, 0.0), rotation=None) -> int: ...
+
+    def point_marker(self, z: float, offset) -> int: ...
+
+    def clamp(self, node: int, z: float, offset, rotation, stiffness: float) -> None: ...
 
     def displacement_sensor(self, z: float) -> int: ...
 

@@ -122,12 +122,30 @@ class BeamBody:
         if not np.any(offset):
             return self.mbs.AddMarker(self._ut.MarkerNodeRigid(
                 nodeNumber=node, localHT=self._exu.HT(rotation=frame, translation=[0, 0, 0])))
+        return self.mbs.AddMarker(self._ut.MarkerBodyRigid(
+            bodyNumber=self._hub(node), localHT=self._exu.HT(
+                rotation=frame, translation=list(_AXIS_IN_NODE @ np.asarray(offset, float)))))
+
+    def clamp(self, node: int, z: float, offset, rotation, stiffness: float) -> None:
+        """Clamp the rigid ``node`` (its frame ``rotation`` in the axis frame at t = 0) to
+        the cross-section at ``z``, at ``offset`` (m): a ``GenericJoint`` on all six axes
+        (``stiffness`` is the FFRF body's, whose clamp is held by springs)."""
+        self.mbs.AddObject(self._ut.GenericJoint(
+            markerNumbers=[self.rigid_marker(z, offset, rotation),
+                           self.mbs.AddMarker(self._ut.MarkerNodeRigid(nodeNumber=node))],
+            constrainedAxes=[1] * 6))
+
+    def point_marker(self, z: float, offset) -> int:
+        return self.mbs.AddMarker(self._ut.MarkerBodyPosition(
+            bodyNumber=self._hub(self._node(z)),
+            localPosition=list(_AXIS_IN_NODE @ np.asarray(offset, float))))
+
+    def _hub(self, node: int) -> int:
+        """A massless rigid body on ``node``: its cross-section, for points off the axis."""
         if node not in self._hubs:
             self._hubs[node] = self.mbs.AddObject(self._ut.ObjectRigidBody(
                 nodeNumber=node, mass=0.0, inertia=[0.0] * 6))
-        return self.mbs.AddMarker(self._ut.MarkerBodyRigid(
-            bodyNumber=self._hubs[node], localHT=self._exu.HT(
-                rotation=frame, translation=list(_AXIS_IN_NODE @ np.asarray(offset, float)))))
+        return self._hubs[node]
 
     def displacement_sensor(self, z: float) -> int:
         return self._node_sensor(self._node(z))

@@ -131,6 +131,10 @@ class FFRFBody:
             stiffness_proportional_damping=options.ffrf_stiffness_damping, name=name)
         self.node_positions = np.asarray(mesh.axial_positions)
         self._position_markers: dict[float, int] = {}
+        self._hubs: dict[float, int] = {}
+        self._initial_speed = float(initial_speed)
+        self._mass = sum(s.material.rho * s.area * s.length for s in sections) + sum(
+            item.mass for item in masses)
 
     def _planes(self, masses, interfaces) -> tuple[list[float], list[bool]]:
         """Interface planes, the reference one first, and whether each passes moments."""
@@ -172,6 +176,73 @@ class FFRFBody:
 
     def rigid_marker(self, z: float, offset=(0.0, 0.0, 0.0), rotation=None) -> int:
         return self._marker(z, offset=offset, rotation=rotation)
+
+    def point_marker(self, z: float, offset) -> int:
+        """A point of the interface plane at ``z + offset[2]`` (m), ``offset[:2]`` (m) from
+        the axis: the minimum-norm affine combination (weights summing to one) of four
+        equally spaced nodes of the plane's ring nearest that radius. It moves rigidly with
+        a rigid interface, and four points at the nodes' angles keep the mesh's symmetry
+        (the HCB eigenmodes deform the interface plane; only its rigid motion is fixed)."""
+        from ...solid import rim_node_subset
+
+        plane = float(z) + float(offset[2])
+        target = np.asarray(offset[:2], dtype=float)
+        rings = self.mesh.node_ring[nodes_in_plane(self.mesh, plane)]
+        radii = self.mesh.ring_radii[np.unique(rings[rings >= 0])]
+        radius = float(radii[np.argmin(np.abs(radii - np.hypot(*target)))])
+        nodes = rim_node_subset(self.mesh, plane, radius, 4)
+        equations = np.vstack([self.mesh.nodes[nodes, :2].T, np.ones(len(nodes))])
+        weights = np.linalg.pinv(equations) @ np.r_[target, 1.0]
+        return self.mbs.AddMarker(self._ut.MarkerSuperElementPosition(
+            bodyNumber=self.flexible.body, meshNodeNumbers=[int(n) for n in nodes],
+            weightingFactors=[float(w) for w in weights]))
+
+    def clamp(self, node: int, z: float, offset, rotation, stiffness: float) -> None:
+        """Clamp the rigid ``node`` (its frame ``rotation`` in the axis frame at t = 0) to
+        the interface plane at ``z``, at ``offset`` (m).
+
+        The plane's rigid motion is carried by a small rigid hub (one per plane, on the
+        axis, mass 1e-4 of the body's and the inertia of a ring of the offset's radius), held
+        to the plane by four point springs of ``stiffness`` (N/m, in x, y and z) at that
+        radius: positions only (a rotational coupling to a ``MarkerSuperElementRigid`` of
+        a spinning FFRF body fed energy into the pump rotor at 36,000 rpm). The node is
+        clamped to the hub by a six-axis joint, as on a beam body. The springs hold the
+        hub's translation (4 k), its rotation about the axis (4 k r^2) and its tilts
+        (2 k r^2); the blade rows pass the axial stiffness of their first elements summed
+        over the row."""
+        key = round(float(z) / self._tolerance)
+        radius = float(np.hypot(*np.asarray(offset, dtype=float)[:2]))
+        if key not in self._hubs:
+            self._hubs[key] = self._hub(float(z), radius, stiffness)
+        self.mbs.AddObject(self._ut.GenericJoint(
+            markerNumbers=[self.mbs.AddMarker(self._ut.MarkerBodyRigid(
+                bodyNumber=self._hubs[key], localHT=self._exu.HT(
+                    rotation=np.asarray(rotation, dtype=float),
+                    translation=[float(v) for v in offset]))),
+                self.mbs.AddMarker(self._ut.MarkerNodeRigid(nodeNumber=node))],
+            constrainedAxes=[1] * 6))
+
+    def _hub(self, z: float, radius: float, stiffness: float) -> int:
+        ut = self._ut
+        mass = 1e-4 * self._mass
+        speed = self._initial_speed
+        euler = [1.0, 0.0, 0.0, 0.0]
+        hub_node = self.mbs.AddNode(ut.NodeRigidBodyEP(
+            referenceCoordinates=[0.0, 0.0, z] + euler,
+            initialVelocities=[0.0, 0.0, 0.0] + list(ut.AngularVelocity2EulerParameters_t(
+                [0.0, 0.0, speed], euler))))
+        hub = self.mbs.AddObject(ut.ObjectRigidBody(
+            nodeNumber=hub_node, mass=mass,
+            inertia=[0.5 * mass * radius**2, 0.5 * mass * radius**2, mass * radius**2,
+                     0.0, 0.0, 0.0]))
+        for k in range(4):
+            angle = np.pi / 4 + 0.5 * np.pi * k
+            point = (radius * np.cos(angle), radius * np.sin(angle), 0.0)
+            self.mbs.AddObject(ut.ObjectConnectorCartesianSpringDamper(
+                markerNumbers=[self.point_marker(z, point), self.mbs.AddMarker(
+                    ut.MarkerBodyPosition(bodyNumber=hub, localPosition=list(point)))],
+                stiffness=[stiffness] * 3, damping=[0.0] * 3))
+        return hub
 
     def displacement_sensor(self, z: float) -> int:
         # the marker's x, y position is the section centre's lateral displacement

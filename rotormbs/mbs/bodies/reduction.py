@@ -262,6 +262,7 @@ def reduce_shaft(
         computationMode=HCBstaticModeSelection.RBE2,
         boundaryNodesWeights=weights,
         excludeRigidBodyMotion=True,
+        timerTreshold=10**12,  # (sic, Exudyn's name) no timing lines on stdout
     )
     _keep_whole_groups(fem, 6 * (len(interface_nodes) - 1), int(number_of_eigenmodes))
     return ReducedShaft(
