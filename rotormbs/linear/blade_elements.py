@@ -1,18 +1,7 @@
 r"""Plane Euler–Bernoulli blade elements with centrifugal stiffening (seed 001, eq. 5–7).
 
-A blade is a straight radial beam from the root radius :math:`R_h` (the turbo's rim, m) to
-the tip radius :math:`R_t = R_h + L_b`, in the frame that rotates with the rotor at
-:math:`\Omega` (rad/s) about :math:`+z`. It is cut into ``n`` equal two-node elements of
-length :math:`L = L_b/n`; node :math:`k` sits at radius :math:`r_k = R_h + kL` and carries
-the two DOF of the seed's plane beam element,
-
-.. math::
-
-    q_k = [\,v_k,\; \theta_k\,], \qquad \theta = \partial v / \partial r ,
-
-with :math:`v` the bending deflection (m) and :math:`\theta` its slope (rad). Blade DOF are
-numbered root to tip, ``2k`` for :math:`v_k` and ``2k + 1`` for :math:`\theta_k`
-(``2k - 2`` and ``2k - 1`` once a clamped root node 0 is removed).
+The blade, its elements and its DOF numbering are those of :mod:`rotormbs.linear.blade`
+(two DOF per node, deflection :math:`v_k` and slope :math:`\theta_k`, root to tip).
 
 Axial force and centrifugal stiffness
 -------------------------------------
