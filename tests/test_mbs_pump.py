@@ -101,9 +101,9 @@ def test_pump_standstill_with_ffrf_bodies(pump, shaft, turbo, divisions):
       shaft; a 3-D body has the flexibility of that step's root, which beam theory (plane
       sections up to the step) lacks. The FFRF shaft puts the pair 1.5-3.5 % below the
       linear model, moving away from it under refinement (measured -2.25 % with 8 cells,
-      -2.84 % with 12, -2.88 % with 16, -3.10 % with 16 and a three times finer axial mesh): a property of
-      the model, not a discretisation error. Timoshenko vs Rayleigh beam theory move it by
-      0.4 % only, so beam theory itself cannot decide it.
+      -2.84 % with 12, -2.88 % with 16, -3.10 % with 16 and a three times finer axial
+      mesh): a property of the model, not a discretisation error. Timoshenko vs Rayleigh
+      beam theory move it by 0.4 % only, so beam theory itself cannot decide it.
     - With both bodies FFRF, the turbo rocking on its joint comes out within 2 % (measured
       +1.05 % with 12 and 16 cells: converged) for the same reason at the joint's planes.
     """
