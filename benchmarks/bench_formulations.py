@@ -70,7 +70,7 @@ def main(argv=None) -> None:
                         help="cells around the FFRF meshes (16)")
     arguments = parser.parse_args(argv)
     mesh = {"ffrf_circumferential_divisions": arguments.divisions}
-    print("| model | shaft | turbo | build + eigenvalues (s) | standstill, largest error (pair) | "
+    print("| model | shaft | turbo | build + eigenvalues (s) | standstill, largest error (mode) | "
           "orbit at speed, largest error | steps/s |")
     print("|---|---|---|---|---|---|---|")
     cases = _cases()

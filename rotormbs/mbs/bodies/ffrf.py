@@ -24,12 +24,14 @@ with the rotor.
   and disk tilt.
 - No geometric (centrifugal) stiffening: the linear floating frame does not give it.
 
-Markers use four equally spaced nodes of the plane's innermost ring: on an RBE2
-interface any subset that spans a rigid motion moves exactly like the whole interface
-(and a marker's cost grows with its node count); the mean of four such nodes is the
-section centre because the mesh is mirror-symmetric. A rigid marker away from the centre
-(a blade root, a joint's contact plane) is the interface's rigid motion carried to that
-point.
+Markers use four equally spaced nodes of the plane's innermost ring: the static modes
+move an RBE2 interface rigidly, and the HCB eigenmodes deform it only in patterns that a
+symmetric subset averages out (bearings on 4 and on all 8 nodes of a ring gave the same
+frequencies to 1e-6, tests/test_ffrf.py), while a marker's cost grows with its node count;
+the mean of four such nodes is the section centre because the mesh is mirror-symmetric.
+A rigid marker away from the centre is the interface's rigid motion carried to that point;
+the joint's points and the blade clamps use position markers only (``point_marker``,
+``clamp``).
 """
 
 from __future__ import annotations

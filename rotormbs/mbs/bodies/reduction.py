@@ -10,9 +10,9 @@ Why these choices (measured on Exudyn 1.13.6, see ``docs/notes/ffrf.md``):
 - Euler parameters, not Rxyz, for the frame: with ``NodeRigidBodyRxyz`` the C++ object gives
   a wrong whirl response once the spinning frame tilts.
 - ``MarkerSuperElementRigid`` / ``MarkerSuperElementPosition`` on a few rim nodes of an
-  interface, not on all of them: the marker cost grows with its node count, and because the
-  HCB boundary is rigid (RBE2), any subset that spans a rigid motion moves exactly like the
-  whole interface.
+  interface, not on all of them: the marker cost grows with its node count, and a symmetric
+  subset of a ring moves like the whole interface (the static modes move it rigidly; the
+  eigenmodes deform it, in patterns a symmetric subset averages out).
 
 Axes: shaft axis :math:`z`, spin about :math:`+z` (see :mod:`rotormbs.linear.dofs`).
 """
