@@ -21,7 +21,8 @@ EXIT_INCOMPLETE = 1  # a long run stopped early; its files cover what was comput
 #: ``command(name, handler, help)`` returns a sub-parser that already has MODEL and
 #: ``--out``, and ``handler(args)`` returns the list of files it wrote.
 COMMAND_MODULES: tuple[str, ...] = ("modal", "campbell", "frf", "unbalance", "runup",
-                                    "modaltest", "validate", "couple", "verify")
+                                    "modaltest", "validate", "couple", "verify",
+                                    "report")
 
 
 class _Parser(argparse.ArgumentParser):

@@ -402,12 +402,21 @@ def unbalance_response(
     if speeds.ndim != 1 or len(speeds) == 0 or not np.all(np.isfinite(speeds)):
         raise AnalysisError("speeds_rad_s must be a non-empty 1-D list of finite speeds")
     system = assemble(model, stations=[output_position] + [u.position for u in chosen])
-    loads = np.zeros((len(speeds), system.n_dofs), dtype=complex)
-    for number, u in enumerate(chosen, start=1):
-        phasor = u.mass_eccentricity * np.exp(1j * np.radians(u.phase_deg)) * speeds**2
-        loads[:, system.dof_at(u.position, "x", f"unbalance {number}")] += phasor
-        loads[:, system.dof_at(u.position, "y", f"unbalance {number}")] += -1j * phasor
-    response = _solve_harmonic(system, speeds, speeds, loads)
+    response = unbalance_displacements(system, speeds, chosen)
     ix = system.dof_at(output_position, "x", "output")
     iy = system.dof_at(output_position, "y", "output")
     return UnbalanceResult(speeds, float(output_position), response[:, ix], response[:, iy], chosen)
+
+
+def unbalance_displacements(system: LinearSystem, speeds_rad_s: np.ndarray,
+                            unbalances: Sequence[Unbalance]) -> np.ndarray:
+    """Complex steady amplitudes (n_speeds, n_dofs) of every free DOF under unbalances
+    rotating with the rotor (loads as in :func:`unbalance_response`); the unbalance
+    positions must be nodes of ``system``."""
+    speeds = np.asarray(speeds_rad_s, dtype=float)
+    loads = np.zeros((len(speeds), system.n_dofs), dtype=complex)
+    for number, u in enumerate(unbalances, start=1):
+        phasor = u.mass_eccentricity * np.exp(1j * np.radians(u.phase_deg)) * speeds**2
+        loads[:, system.dof_at(u.position, "x", f"unbalance {number}")] += phasor
+        loads[:, system.dof_at(u.position, "y", f"unbalance {number}")] += -1j * phasor
+    return _solve_harmonic(system, speeds, speeds, loads)

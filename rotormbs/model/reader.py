@@ -21,7 +21,7 @@ from .validators import _check_keys, _number, _positive, _where
 _TOP_KEYS = ("rotor", "materials", "shaft", "disk", "bearing", "unbalance", "turbo", "joint",
              "blade_row")
 #: Tables read by other modules from the same file; the rotor loader leaves them alone.
-_OTHER_TABLES = ("structure",)
+_OTHER_TABLES = ("structure", "stability")
 _MATERIAL_KEYS = ("E", "G", "nu", "rho")
 _SECTION_KEYS = ("length", "outer_diameter", "inner_diameter", "material", "elements")
 _DISK_MASS_KEYS = ("position", "mass", "Ip", "Id", "name")
