@@ -18,12 +18,16 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..errors import AnalysisError
-from ..linear.modal import modal
+from ..linear.modal import EigenSolver, modal
 from ..model import Bearing, RotorModel
 from ..units import rad_s_to_rpm, rpm_to_rad_s
 
-#: Natural frequencies closer than this (relative) are one x/y pair.
-_PAIR_TOLERANCE = 1e-6
+#: Natural frequencies closer than this (relative) are one x/y pair (ARPACK returns the
+#: two members of a pair a few 1e-6 apart on large models).
+_PAIR_TOLERANCE = 1e-4
+#: The map needs a few lowest modes of many undamped systems: ARPACK shift-invert above
+#: 200 states (dense LAPACK below, where ARPACK asks for most of the spectrum).
+_MAP_SOLVER = EigenSolver(dense_limit=200)
 
 
 @dataclass(frozen=True, eq=False)
@@ -130,7 +134,8 @@ def critical_speed_map(model: RotorModel, mcs_rpm: float, *, n_modes: int = 4,
     stiffness = np.logspace(np.log10(low), np.log10(high), n_stiffness)
     speeds = np.empty((n_stiffness, n_modes))
     for i, k in enumerate(stiffness):
-        result = modal(with_isotropic_supports(model, k), 0.0, n_modes=2 * n_modes + 2)
+        result = modal(with_isotropic_supports(model, k), 0.0, n_modes=2 * n_modes + 2,
+                       solver=_MAP_SOLVER)
         pairs = undamped_pairs(result.natural_frequency_rad_s)
         if len(pairs) < n_modes:
             raise AnalysisError(f"critical speed map: only {len(pairs)} modes at {k:g} N/m")
