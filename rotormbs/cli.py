@@ -18,10 +18,11 @@ EXIT_BAD_INPUT = 2
 EXIT_INCOMPLETE = 1  # a long run stopped early; its files cover what was computed
 
 #: The sub-commands, each a module ``rotormbs.commands.NAME`` with ``register(command)``;
-#: ``command(name, handler, help)`` returns a sub-parser that already has MODEL and
-#: ``--out``, and ``handler(args)`` returns the list of files it wrote.
+#: ``command(name, handler, help)`` returns a sub-parser that already has MODEL (or the
+#: ``positional=(name, help)`` given) and ``--out`` (optional with ``out_required=False``),
+#: and ``handler(args)`` returns the list of files it wrote.
 COMMAND_MODULES: tuple[str, ...] = ("modal", "campbell", "frf", "unbalance", "runup",
-                                    "modaltest", "validate", "couple", "verify",
+                                    "export", "modaltest", "validate", "couple", "verify",
                                     "report")
 
 
@@ -36,10 +37,12 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="rotormbs", description=__doc__.splitlines()[0])
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
-    def command(name, handler, help_text):
+    def command(name, handler, help_text, positional=("model", "model file (TOML, SI units)"),
+                out_required=True):
         sub = commands.add_parser(name, help=help_text, description=help_text)
-        sub.add_argument("model", help="model file (TOML, SI units)")
-        sub.add_argument("--out", required=True, help="output folder (created if needed)")
+        sub.add_argument(positional[0], help=positional[1])
+        sub.add_argument("--out", required=out_required,
+                         help="output folder (created if needed)")
         sub.set_defaults(handler=handler)
         return sub
 

@@ -12,7 +12,7 @@ import numpy as np
 
 from .runup import RunupResult
 
-__all__ = ["REPLAY_SCRIPT", "default_step", "run_to_folder", "write_runup"]
+__all__ = ["REPLAY_SCRIPT", "default_step", "run_to_folder", "runup_arrays", "write_runup"]
 
 
 def default_step(profile) -> float:
@@ -23,13 +23,16 @@ def default_step(profile) -> float:
 
 def run_to_folder(model, model_path: str, profile, duration: float, out_dir, *,
                   step: float | None = None, stations: tuple[float, ...] = (),
-                  options=None, progress: bool = True) -> tuple[RunupResult, list]:
+                  options=None, progress: bool = True,
+                  vtk: bool = True) -> tuple[RunupResult, list]:
     """Run a run-up of ``model`` and write every output into ``out_dir``.
 
     The files of :func:`write_runup`, with the linear model's steady unbalance orbit over
     the run's speed range on the amplitude plot, the solution file ``solution.sol`` (written
     under a temporary name and renamed once the run has ended, complete or not) with its
-    ``replay.py``, and ``animation.gif``. Returns the result and the files written.
+    ``replay.py``, ``animation.gif`` and (``vtk``) the ParaView series ``runup.pvd`` with
+    its frames in ``vtk/`` (:func:`rotormbs.export_vtk.runup_series`; a few MB and
+    seconds). Returns the result and the files written (``vtk/`` as one folder).
     """
     import os
     import tempfile
@@ -64,6 +67,11 @@ def run_to_folder(model, model_path: str, profile, duration: float, out_dir, *,
     if len(result.time) > 1:
         written.append(out / "animation.gif")
         write_animation(result, written[-1])
+    if vtk and len(result.time):
+        from ..export_vtk import runup_series
+
+        series = runup_series(runup_arrays(result, model_path), model, out)
+        written += [out / "vtk", series[-1]]
     return result, written
 
 
@@ -94,6 +102,24 @@ SolutionViewer(rotor.mbs, solution)
 '''
 
 
+def runup_arrays(result: RunupResult, model_path: str = "") -> dict[str, np.ndarray]:
+    """The arrays of ``runup.npz``, SI units in the key names: times, speeds, station and
+    node displacements, bearing forces, blade tip deflections, and the model file's path
+    (``model_path``, absolute; empty if unknown) for the ParaView export."""
+    from pathlib import Path
+
+    return {
+        "time_s": result.time, "speed_rad_s": result.speed, "station_z_m": result.stations,
+        "x_m": result.x, "y_m": result.y,
+        "bearing_force_x_N": result.bearing_force_x, "bearing_force_y_N": result.bearing_force_y,
+        "bearing_labels": np.array(result.bearing_labels, dtype=str),
+        "blade_tip_deflection_m": result.blade_tip_deflection,
+        "blade_labels": np.array(result.blade_labels, dtype=str),
+        "node_z_m": result.node_z, "node_x_m": result.node_x, "node_y_m": result.node_y,
+        "model_path": np.array(str(Path(model_path).resolve()) if model_path else ""),
+    }
+
+
 def write_runup(result: RunupResult, out_dir, model_path: str = "",
                 solution_file: str | None = None, linear=None) -> list:
     """Write runup.npz, runup.csv, runup.json and the two PNGs into ``out_dir``.
@@ -109,14 +135,7 @@ def write_runup(result: RunupResult, out_dir, model_path: str = "",
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     written = []
-    arrays = {
-        "time_s": result.time, "speed_rad_s": result.speed, "station_z_m": result.stations,
-        "x_m": result.x, "y_m": result.y,
-        "bearing_force_x_N": result.bearing_force_x, "bearing_force_y_N": result.bearing_force_y,
-        "bearing_labels": np.array(result.bearing_labels, dtype=str),
-        "blade_tip_deflection_m": result.blade_tip_deflection,
-        "blade_labels": np.array(result.blade_labels, dtype=str),
-    }
+    arrays = runup_arrays(result, model_path)
 
     def save_npz(path):
         with open(path, "wb") as handle:

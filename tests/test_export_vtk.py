@@ -1,0 +1,250 @@
+"""ParaView export: the VTK PolyData frames read back (parsed here from the XML, base64 and
+zlib, independently of the writer) with their point data and times; the pvd lists every
+frame with increasing times; mode shapes play as one period; ``rotormbs export`` and its
+bad input."""
+
+import base64
+import math
+import xml.etree.ElementTree as ET
+import zlib
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import rotormbs
+from rotormbs.cli import main
+from rotormbs.export_vtk import PARTS, export_runup_folder, mode_series, runup_series
+from rotormbs.linear.assembly import assemble
+from rotormbs.linear.modal import modal
+
+MODELS = Path(__file__).resolve().parents[1] / "models"
+RUNUP_MODEL = MODELS / "friswell_runup.toml"
+
+
+def _decode(element) -> np.ndarray:
+    """A DataArray of a VTK XML file: ascii, or inline binary with a UInt64 zlib header."""
+    dtype = {"Float64": "<f8", "Int64": "<i8"}[element.get("type")]
+    if element.get("format") == "ascii":
+        values = np.array(element.text.split(), dtype=dtype)
+    else:
+        text = element.text.strip()
+        n_blocks = int(np.frombuffer(base64.b64decode(text[:12])[:8], "<u8")[0])
+        header_chars = 4 * math.ceil(8 * (3 + n_blocks) / 3)
+        header = np.frombuffer(base64.b64decode(text[:header_chars]), "<u8")
+        data, start, raw = base64.b64decode(text[header_chars:]), 0, b""
+        for size in header[3:3 + n_blocks]:
+            raw += zlib.decompress(data[start:start + int(size)])
+            start += int(size)
+        assert len(raw) == (n_blocks - 1) * int(header[1]) + int(header[2])
+        values = np.frombuffer(raw, dtype)
+    components = int(element.get("NumberOfComponents", 1))
+    return values.reshape(-1, components) if components > 1 else values
+
+
+def read_vtp(path) -> dict:
+    """Points, point, cell and field data, and the cells of one PolyData file."""
+    root = ET.parse(path).getroot()
+    assert root.get("type") == "PolyData"
+    piece = root.find("PolyData/Piece")
+    out = {"points": _decode(piece.find("Points/DataArray")),
+           "field": {a.get("Name"): _decode(a) for a in root.find("PolyData/FieldData")},
+           "point": {a.get("Name"): _decode(a) for a in piece.find("PointData")},
+           "cell": {a.get("Name"): _decode(a) for a in piece.find("CellData")}}
+    for kind in ("Verts", "Lines"):
+        arrays = {a.get("Name"): _decode(a) for a in piece.find(kind)}
+        out[kind.lower()] = np.split(arrays["connectivity"], arrays["offsets"][:-1])
+        assert len(out[kind.lower()]) == int(piece.get(f"NumberOf{kind}"))
+    assert len(out["points"]) == int(piece.get("NumberOfPoints"))
+    return out
+
+
+def read_pvd(path) -> list[tuple[float, Path]]:
+    root = ET.parse(path).getroot()
+    assert root.get("type") == "Collection"
+    return [(float(d.get("timestep")), Path(path).parent / d.get("file"))
+            for d in root.iter("DataSet")]
+
+
+def _runup_arrays(n_times=40, whirl_rad_s=300.0):
+    """Arrays as runup.npz holds them: a rotor whirling forward at the nodes, 2 bearings."""
+    time_s = np.linspace(0.0, 0.1, n_times)
+    node_z = np.linspace(0.0, 1.5, 25)
+    shape = np.sin(np.pi * node_z / 1.5) * 1e-4
+    phase = whirl_rad_s * time_s[:, None]
+    stations = np.array([0.0, 0.5, 1.0, 1.5])
+    return {
+        "time_s": time_s, "speed_rad_s": np.full(n_times, whirl_rad_s),
+        "station_z_m": stations,
+        "x_m": np.interp(stations, node_z, shape) * np.cos(phase),
+        "y_m": np.interp(stations, node_z, shape) * np.sin(phase),
+        "bearing_force_x_N": np.column_stack([np.cos(phase[:, 0]), 2 * np.cos(phase[:, 0])]),
+        "bearing_force_y_N": np.column_stack([np.sin(phase[:, 0]), 2 * np.sin(phase[:, 0])]),
+        "bearing_labels": np.array(["bearing 1", "bearing 2"]),
+        "blade_tip_deflection_m": np.zeros((n_times, 0)), "blade_labels": np.array([], str),
+        "node_z_m": node_z, "node_x_m": shape * np.cos(phase),
+        "node_y_m": shape * np.sin(phase), "model_path": np.array(str(RUNUP_MODEL)),
+    }
+
+
+def test_runup_frames_read_back_with_point_data_and_times(tmp_path):
+    arrays = _runup_arrays()
+    model = rotormbs.load_model(RUNUP_MODEL)
+    written = runup_series(arrays, model, tmp_path)
+    frames = read_pvd(tmp_path / "runup.pvd")
+    assert written[-1] == tmp_path / "runup.pvd"
+    assert len(frames) == 40 and all(path.is_file() for _, path in frames)
+    times = np.array([t for t, _ in frames])
+    assert np.all(np.diff(times) > 0)
+    np.testing.assert_allclose(times, arrays["time_s"], rtol=1e-10)
+    i = 17
+    frame = read_vtp(frames[i][1])
+    assert frame["field"]["time_s"][0] == pytest.approx(arrays["time_s"][i], rel=1e-14)
+    assert frame["field"]["speed_rpm"][0] == pytest.approx(300.0 * 30 / np.pi, rel=1e-14)
+    assert frame["field"]["rotor_angle_rad"][0] == pytest.approx(300.0 * arrays["time_s"][i])
+    assert set(frame["point"]) == {"displacement_m", "radius_m", "bearing_force_N",
+                                   "blade_tip_deflection_m"}
+    points, displacement = frame["points"], frame["point"]["displacement_m"]
+    part = frame["cell"]["part"]
+    lines = frame["lines"]
+    shaft_points = np.unique(np.concatenate(
+        [cell for cell, p in zip(lines, part[len(frame["verts"]):], strict=True)
+         if p == PARTS.index("shaft")]))
+    # the shaft's points lie on the axis, carry the recorded node displacement and radius
+    z = points[shaft_points, 2]
+    np.testing.assert_allclose(points[shaft_points, :2], 0.0)
+    np.testing.assert_allclose(displacement[shaft_points, 0],
+                               np.interp(z, arrays["node_z_m"], arrays["node_x_m"][i]),
+                               atol=1e-18)
+    np.testing.assert_allclose(displacement[shaft_points, 1],
+                               np.interp(z, arrays["node_z_m"], arrays["node_y_m"][i]),
+                               atol=1e-18)
+    np.testing.assert_allclose(frame["point"]["radius_m"][shaft_points], 0.025)
+    # two disks, drawn as short lines of their own radius and width (70 mm)
+    disks = [cell for cell, p in zip(lines, part[len(frame["verts"]):], strict=True)
+             if p == PARTS.index("disk")]
+    assert len(disks) == 2
+    radii = sorted(float(frame["point"]["radius_m"][cell[0]]) for cell in disks)
+    assert radii == pytest.approx([np.hypot(0.14, 0.025), np.hypot(0.175, 0.025)], rel=1e-9)
+    for cell in disks:
+        assert abs(points[cell[1], 2] - points[cell[0], 2]) == pytest.approx(0.07, rel=1e-9)
+    # the bearings are vertices carrying their force
+    assert [int(v[0]) for v in frame["verts"]]
+    forces = frame["point"]["bearing_force_N"][[int(v[0]) for v in frame["verts"]]]
+    phase = 300.0 * arrays["time_s"][i]
+    np.testing.assert_allclose(forces, [[np.cos(phase), np.sin(phase), 0.0],
+                                        [2 * np.cos(phase), 2 * np.sin(phase), 0.0]])
+    np.testing.assert_allclose(points[[int(v[0]) for v in frame["verts"]], 2], [0.0, 1.5])
+
+
+def test_runup_series_falls_back_to_stations_and_thins_frames(tmp_path):
+    arrays = _runup_arrays(n_times=101)
+    for key in ("node_z_m", "node_x_m", "node_y_m"):
+        arrays[key] = np.zeros((0,) * arrays[key].ndim)
+    runup_series(arrays, rotormbs.load_model(RUNUP_MODEL), tmp_path, max_frames=10)
+    frames = read_pvd(tmp_path / "runup.pvd")
+    assert len(frames) == 10
+    assert frames[0][0] == 0.0 and frames[-1][0] == pytest.approx(0.1)
+    frame = read_vtp(frames[-1][1])
+    at_disk = np.flatnonzero(np.isclose(frame["points"][:, 2], 1.0)
+                             & np.isclose(frame["point"]["radius_m"], 0.025))
+    assert len(at_disk)
+    np.testing.assert_allclose(frame["point"]["displacement_m"][at_disk, 0],
+                               arrays["x_m"][-1, 2])
+
+
+def test_pump_blades_turn_with_the_rotor_and_flap(tmp_path):
+    model = rotormbs.load_model(MODELS / "mstmp.toml")
+    arrays = _runup_arrays(n_times=3)
+    arrays["node_z_m"] = np.array([0.0, 0.43])
+    arrays["node_x_m"] = arrays["node_y_m"] = np.zeros((3, 2))
+    labels = [row.name for row in model.blade_rows]
+    arrays["blade_labels"] = np.array(labels)
+    arrays["blade_tip_deflection_m"] = np.tile(np.arange(1.0, len(labels) + 1) * 1e-5, (3, 1))
+    arrays["bearing_labels"] = np.array([], str)
+    arrays["bearing_force_x_N"] = arrays["bearing_force_y_N"] = np.zeros((3, 0))
+    runup_series(arrays, model, tmp_path)
+    first, last = (read_vtp(path) for _, path in read_pvd(tmp_path / "runup.pvd")[::2])
+    blade = PARTS.index("blade")
+    cells = [c for c, p in zip(first["lines"], first["cell"]["part"][len(first["verts"]):],
+                               strict=True) if p == blade]
+    assert len(cells) == sum(row.blades for row in model.blade_rows) * 3
+    tips = first["point"]["blade_tip_deflection_m"]
+    assert set(np.round(tips.max() / 1e-5, 9).ravel()) == {len(labels)}
+    # rotor angle 300 rad/s * 0.1 s between the first and the last frame
+    angle = last["field"]["rotor_angle_rad"][0]
+    assert angle == pytest.approx(30.0)
+    on_blade = tips != 0
+    a = np.arctan2(first["points"][on_blade, 1], first["points"][on_blade, 0])
+    b = np.arctan2(last["points"][on_blade, 1], last["points"][on_blade, 0])
+    np.testing.assert_allclose(np.angle(np.exp(1j * (b - a - angle))), 0.0, atol=1e-9)
+
+
+def test_mode_series_plays_one_period_of_the_whirl_orbit(tmp_path):
+    model = rotormbs.load_model(MODELS / "friswell_5_9_1.toml")
+    system = assemble(model)
+    modes = modal(system, rotormbs.rpm_to_rad_s(4000), n_modes=2)
+    written = mode_series(modes, system, tmp_path, frames=12, amplitude_m=0.01)
+    assert written[-1] == tmp_path / "mode_02.pvd"
+    frames = read_pvd(tmp_path / "mode_01.pvd")
+    assert len(frames) == 12
+    times = np.array([t for t, _ in frames])
+    period = 2 * np.pi / modes.damped_frequency_rad_s[0]
+    np.testing.assert_allclose(times, period * np.arange(12) / 12, rtol=1e-10)
+    orbit = []
+    for _, path in frames:
+        frame = read_vtp(path)
+        at = np.flatnonzero(np.isclose(frame["points"][:, 2], 1.0)
+                            & np.isclose(frame["point"]["radius_m"], 0.025))[0]
+        orbit.append(frame["point"]["displacement_m"][at, :2])
+    orbit = np.array(orbit)
+    shape = modes.mode_shapes[:, 0]
+    node = int(np.argmin(np.abs(system.nodes_z - 1.0)))
+    peak = np.max(np.abs(np.concatenate([shape[0::4], shape[1::4]])))
+    phases = 2 * np.pi * np.arange(12) / 12
+    expected = np.column_stack([(shape[4 * node] * np.exp(1j * phases)).real,
+                                (shape[4 * node + 1] * np.exp(1j * phases)).real]) * 0.01 / peak
+    np.testing.assert_allclose(orbit, expected, atol=1e-15)
+    # the orbit turns in the mode's whirl direction
+    following = np.roll(orbit, -1, axis=0)
+    turning = np.sign(np.sum(orbit[:, 0] * following[:, 1] - orbit[:, 1] * following[:, 0]))
+    assert turning == {"forward": 1, "backward": -1}[modes.whirl[0]]
+
+
+def test_pump_modes_carry_the_turbo(tmp_path):
+    model = rotormbs.load_model(MODELS / "mstmp.toml")
+    system = assemble(model)
+    modes = modal(system, 0.0, n_modes=1)
+    mode_series(modes, system, tmp_path, frames=4)
+    frame = read_vtp(read_pvd(tmp_path / "mode_01.pvd")[1][1])
+    parts = frame["cell"]["part"][len(frame["verts"]):]
+    assert PARTS.index("turbo") in parts and PARTS.index("blade") in parts
+    turbo = np.concatenate([c for c, p in zip(frame["lines"], parts, strict=True)
+                            if p == PARTS.index("turbo")])
+    assert np.max(np.abs(frame["point"]["displacement_m"][turbo])) > 0
+
+
+def test_export_command_from_a_runup_folder(tmp_path):
+    np.savez(tmp_path / "runup.npz", **_runup_arrays(n_times=5))
+    assert main(["export", str(tmp_path), "--vtk", "--frames", "3"]) == 0
+    assert len(read_pvd(tmp_path / "runup.pvd")) == 3
+    out = tmp_path / "elsewhere"
+    written = export_runup_folder(tmp_path, out, str(RUNUP_MODEL))
+    assert written[-1] == out / "runup.pvd" and len(written) == 6
+
+
+def test_export_command_bad_input(tmp_path, capsys):
+    assert main(["export", str(tmp_path), "--vtk"]) == 2
+    assert "SOLUTION_DIR" in capsys.readouterr().err
+    arrays = _runup_arrays(n_times=5)
+    arrays["model_path"] = np.array("")
+    np.savez(tmp_path / "runup.npz", **arrays)
+    assert main(["export", str(tmp_path), "--vtk"]) == 2
+    assert "--model" in capsys.readouterr().err
+    assert main(["export", str(tmp_path), "--vtk", "--model", str(tmp_path / "x.toml")]) == 2
+    assert "--model: expected an existing model file" in capsys.readouterr().err
+    assert main(["export", str(tmp_path)]) == 2
+    assert "--vtk" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as stop:
+        main(["export", str(tmp_path), "--vtk", "--frames", "0"])
+    assert stop.value.code == 2
