@@ -248,3 +248,14 @@ def test_export_command_bad_input(tmp_path, capsys):
     with pytest.raises(SystemExit) as stop:
         main(["export", str(tmp_path), "--vtk", "--frames", "0"])
     assert stop.value.code == 2
+
+
+def test_modal_command_writes_a_series_per_mode(tmp_path):
+    assert main(["modal", str(MODELS / "friswell_5_9_1.toml"), "--speed-rpm", "1000",
+                 "--modes", "3", "--vtk", "--out", str(tmp_path)]) == 0
+    for k in (1, 2, 3):
+        frames = read_pvd(tmp_path / f"mode_{k:02d}.pvd")
+        assert len(frames) == 24 and all(path.is_file() for _, path in frames)
+    field = read_vtp(frames[0][1])["field"]
+    assert field["speed_rpm"][0] == pytest.approx(1000.0)
+    assert set(field) >= {"time_s", "speed_rad_s", "damped_frequency_hz", "phase_deg"}

@@ -1,5 +1,6 @@
-"""``rotormbs modal MODEL --speed-rpm S [--modes N] --out DIR``: natural frequencies,
-damping and whirl at one speed; writes ``modal.json`` and ``modal.png`` (mode shapes)."""
+"""``rotormbs modal MODEL --speed-rpm S [--modes N] [--vtk] --out DIR``: natural
+frequencies, damping and whirl at one speed; writes ``modal.json`` and ``modal.png`` (mode
+shapes), with ``--vtk`` also ``mode_NN.pvd`` (:func:`rotormbs.export_vtk.mode_series`)."""
 
 from __future__ import annotations
 
@@ -34,7 +35,13 @@ def _run(args) -> list[Path]:
         plot_modes(result, out / "modal.png", title=title)
     else:
         plot_body_modes(result, system.node_body, path=out / "modal.png", title=title)
-    return [out / "modal.json", out / "modal.png"]
+    written = [out / "modal.json", out / "modal.png"]
+    if args.vtk:
+        from ..export_vtk import mode_series
+
+        series = mode_series(result, system, out)
+        written += [out / "vtk"] + [path for path in series if path.suffix == ".pvd"]
+    return written
 
 
 def register(command) -> None:
@@ -42,3 +49,6 @@ def register(command) -> None:
     sub = command("modal", _run, "natural frequencies, damping and whirl at a speed")
     sub.add_argument("--speed-rpm", required=True, help="rotor speed (rpm)")
     sub.add_argument("--modes", type=positive_count, default=8, help="number of modes (8)")
+    sub.add_argument("--vtk", action="store_true",
+                     help="also write each mode as a ParaView series over one period "
+                          "(mode_NN.pvd, frames in vtk/)")
