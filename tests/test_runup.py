@@ -75,12 +75,15 @@ def test_runup_cli_writes_every_output(tmp_path):
                  "600", "--duration", "0.3", "--quiet", "--out", str(out)])
     assert code == 0
     for name in ("runup.npz", "runup.csv", "runup.json", "amplitude_vs_speed.png",
-                 "waterfall.png", "replay.py", "solution.sol", "animation.gif"):
+                 "waterfall.png", "replay.py", "solution.sol", "animation.gif",
+                 "runup.pvd", "vtk/runup_00000.vtp"):
         assert (out / name).stat().st_size > 0, name
     summary = json.loads((out / "runup.json").read_text())
     assert summary["complete"] is True and summary["steps"] > 0
     data = np.load(out / "runup.npz")
     assert data["x_m"].shape == (len(data["time_s"]), len(data["station_z_m"]))
+    assert data["node_x_m"].shape[1] == len(data["node_z_m"]) > 2
+    assert str(data["model_path"]) == str((MODELS / "jeffcott.toml").resolve())
     # The smooth law reaches its final speed at the end of the ramp.
     assert data["speed_rad_s"][-1] == pytest.approx(rotormbs.rpm_to_rad_s(600.0), rel=1e-2)
     assert not list(out.glob(".*"))  # no temporary files left
