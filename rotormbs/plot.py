@@ -13,6 +13,9 @@ import numpy as np
 from .export import write_atomic
 from .units import rad_s_to_hz, rad_s_to_rpm
 
+#: Line styles of the excitation order lines (1x, 2x, ...), in turn.
+ORDER_LINE_STYLES = ("--", ":", "-.", (0, (5, 2, 1, 2, 1, 2)))
+
 WHIRL_STYLE = {"forward": ("tab:red", "forward whirl"),
                "backward": ("tab:blue", "backward whirl"),
                "mixed": ("tab:gray", "mixed whirl")}

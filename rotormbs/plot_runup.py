@@ -9,23 +9,52 @@ from __future__ import annotations
 import numpy as np
 
 from .export import write_atomic
-from .plot import _figure, save_figure
+from .plot import ORDER_LINE_STYLES, _figure, save_figure
 from .units import rad_s_to_rpm
+
+#: Fraction of the top speed from which the amplitude axis takes the response's level:
+#: below it the rotor starts from rest and its orbits are round-off.
+RESPONSE_FROM_SPEED = 0.05
+
+#: Decades shown below the largest orbit at most.
+AMPLITUDE_DECADES = 4
+
+
+def amplitude_axis_bottom(speed, radius) -> float | None:
+    """Lower limit (m) of the amplitude axis: the decade below the smallest orbit radius
+    once the rotor turns at :data:`RESPONSE_FROM_SPEED` of its top speed, at most
+    :data:`AMPLITUDE_DECADES` decades below the largest; None without a positive radius."""
+    radius = np.asarray(radius, dtype=float)
+    if radius.ndim == 1:
+        radius = radius[:, None]
+    turning = np.asarray(speed) >= RESPONSE_FROM_SPEED * float(np.max(speed, initial=0.0))
+    values = radius[turning]
+    values = values[np.isfinite(values) & (values > 0)]
+    if not len(values):
+        return None
+    peak = float(values.max())
+    low = max(float(values.min()), peak * 10.0**-AMPLITUDE_DECADES)
+    return 10.0 ** np.floor(np.log10(low))
 
 
 def plot_amplitude_vs_speed(result, path=None, linear=None, title: str = ""):
     """Orbit radius (m) at each station vs rotor speed (rpm); ``linear`` optionally a
-    dict station -> (speeds_rad_s, radius_m) of the steady-state unbalance response."""
+    dict station -> (speeds_rad_s, radius_m) of the steady-state unbalance response. The
+    log axis starts where the response does (:func:`amplitude_axis_bottom`), not at the
+    round-off of the start from rest."""
     figure, axes = _figure()
     rpm = rad_s_to_rpm(result.speed)
     radius = result.orbit_radius
     for k, z in enumerate(result.stations):
-        line, = axes.semilogy(rpm, np.maximum(radius[:, k], 1e-15), lw=0.7,
+        line, = axes.semilogy(rpm, np.where(radius[:, k] > 0, radius[:, k], np.nan), lw=0.7,
                               label=f"run-up, {z:g} m")
         if linear is not None and float(z) in linear:
             speeds, amplitude = linear[float(z)]
             axes.semilogy(rad_s_to_rpm(np.asarray(speeds)), amplitude, "--", lw=1.0,
                           color=line.get_color(), label=f"linear steady state, {z:g} m")
+    bottom = amplitude_axis_bottom(result.speed, radius)
+    if bottom is not None:
+        axes.set_ylim(bottom=bottom)
     axes.set_xlabel("rotor speed (rpm)")
     axes.set_ylabel("orbit radius (m)")
     axes.set_title(title or f"{result.model_name}: run-up amplitude")
@@ -59,7 +88,10 @@ def short_time_spectra(time_s, signal, speed, window_s: float):
 def plot_waterfall(result, station_index: int = 0, path=None, title: str = "",
                    max_frequency_hz: float | None = None, orders=(1.0,)):
     """Spectrogram of the x displacement at one station: frequency (Hz) over speed (rpm),
-    amplitude colour-coded (dB re 1 m), with the order lines dashed."""
+    amplitude colour-coded (dB re 1 m), with the order lines white, outlined in black
+    (seen on the dark and the bright colours and in the legend), one line style each."""
+    from matplotlib import patheffects
+
     figure, axes = _figure()
     top_hz = max(float(np.max(result.speed)), 1.0) / (2 * np.pi)
     window = max(0.05, 8.0 / top_hz)
@@ -77,8 +109,11 @@ def plot_waterfall(result, station_index: int = 0, path=None, title: str = "",
                                cmap="viridis", vmin=level.max() - 80, vmax=level.max())
         figure.colorbar(mesh, ax=axes, label="x amplitude (dB re 1 m)")
         rpm = np.linspace(0, rad_s_to_rpm(np.max(speeds)), 2)
-        for order in orders:
-            axes.plot(rpm, order * rpm / 60.0, "w--", lw=0.8, label=f"{order:g}x")
+        outline = [patheffects.Stroke(linewidth=2.4, foreground="black"), patheffects.Normal()]
+        for number, order in enumerate(orders):
+            axes.plot(rpm, order * rpm / 60.0, color="white", lw=1.0,
+                      ls=ORDER_LINE_STYLES[number % len(ORDER_LINE_STYLES)],
+                      path_effects=outline, label=f"{order:g}x speed")
         axes.set_ylim(0, fmax)
         axes.legend(fontsize=8, loc="upper left")
     axes.set_xlabel("rotor speed (rpm)")
