@@ -36,43 +36,93 @@ def save_figure(figure, path) -> Path:
     return write_atomic(path, lambda p: figure.savefig(p, format="png", dpi=120))
 
 
+#: Marker of the crossings with each order line (1x, 2x, ...), in turn; filled for a
+#: forward whirl, hollow for a backward or mixed one.
+ORDER_MARKERS = ("o", "s", "^", "D")
+
+
+def _crossing_label(order: float, whirl: str) -> str:
+    if order == 1.0 and whirl == "forward":
+        return "1x, forward whirl: critical speed (unbalance excites it)"
+    if order == 1.0 and whirl == "backward":
+        return "1x, backward whirl (unbalance does not excite it on an isotropic rotor)"
+    return f"{order:g}x, {whirl} whirl"
+
+
+def _branch_segments(result, k):
+    """Index ranges of track ``k`` that belong to one branch (split where the MAC between
+    neighbouring speeds fell below the threshold)."""
+    branch = result.branch[:, k] if hasattr(result, "branch") else np.zeros(
+        len(result.speeds_rad_s), dtype=int)
+    edges = np.flatnonzero(np.diff(branch)) + 1
+    return np.split(np.arange(len(branch)), edges)
+
+
 def plot_campbell(result, path=None, title: str = ""):
-    """Campbell diagram: damped frequency (Hz) vs speed (rpm), whirl coloured,
-    order lines dashed, critical speeds circled, unstable points crossed."""
-    figure, axes = _figure()
+    """Campbell diagram: damped frequency (Hz) vs speed (rpm). Each tracked branch is one
+    grey line (not joined across a split), its points coloured by whirl; the order lines
+    in distinct styles; crossings with them marked, one marker shape per order, filled for
+    forward whirl (with 1x: the critical speeds that unbalance excites on an isotropic
+    rotor) and hollow for backward or mixed whirl; unstable points crossed. The legend sits beside
+    the axes, clear of the curves."""
+    figure, axes = _figure(width=9.5)
     speeds_rpm = rad_s_to_rpm(result.speeds_rad_s)
     freqs_hz = rad_s_to_hz(result.damped_frequency_rad_s)
     seen = set()
     for k in range(freqs_hz.shape[1]):
-        axes.plot(speeds_rpm, freqs_hz[:, k], color="0.8", lw=0.8, zorder=1)
+        for segment in _branch_segments(result, k):
+            axes.plot(speeds_rpm[segment], freqs_hz[segment, k], color="0.75", lw=0.8,
+                      zorder=1)
         for kind, (color, label) in WHIRL_STYLE.items():
             mask = np.array([row[k] == kind for row in result.whirl])
             if mask.any():
                 axes.scatter(speeds_rpm[mask], freqs_hz[mask, k], s=9, color=color,
                              label=None if kind in seen else label, zorder=2)
                 seen.add(kind)
+    splits = getattr(result, "splits", [])
+    if splits:
+        axes.scatter([rad_s_to_rpm(s["speed_rad_s"]) for s in splits],
+                     [freqs_hz[list(result.speeds_rad_s).index(s["speed_rad_s"]), s["mode"]]
+                      for s in splits], marker="|", s=60, color="0.3", zorder=3,
+                     label=f"branch split (MAC < {result.mac_threshold:g})")
     unstable = result.unstable
     if unstable.any():
         axes.scatter(np.broadcast_to(speeds_rpm[:, None], unstable.shape)[unstable],
                      freqs_hz[unstable], marker="x", color="k", s=30, label="unstable", zorder=3)
     top = float(np.nanmax(freqs_hz)) * 1.05 if freqs_hz.size else 1.0
-    for order in result.orders:
-        axes.plot(speeds_rpm, order * rad_s_to_hz(result.speeds_rad_s), "k--", lw=0.8,
+    for number, order in enumerate(result.orders):
+        axes.plot(speeds_rpm, order * rad_s_to_hz(result.speeds_rad_s), color="k", lw=0.9,
+                  ls=ORDER_LINE_STYLES[number % len(ORDER_LINE_STYLES)],
                   label=f"{order:g}x speed")
-    for critical in result.critical_speeds:
+    marked = set()
+    for critical in sorted(result.critical_speeds, key=lambda c: (c.order, c.whirl)):
+        number = list(result.orders).index(critical.order) if (
+            critical.order in result.orders) else 0
+        label = _crossing_label(critical.order, critical.whirl)
         axes.plot(rad_s_to_rpm(critical.speed_rad_s),
-                  rad_s_to_hz(critical.order * critical.speed_rad_s), "o", mfc="none",
-                  color="k", ms=8)
+                  rad_s_to_hz(critical.order * critical.speed_rad_s),
+                  ORDER_MARKERS[number % len(ORDER_MARKERS)],
+                  mfc="k" if critical.whirl == "forward" else "white", mec="k", ms=6,
+                  mew=1.1, ls="none", zorder=4, label=None if label in marked else label)
+        marked.add(label)
     axes.set_ylim(0, top)
     axes.set_xlim(speeds_rpm[0], speeds_rpm[-1])
     axes.set_xlabel("rotor speed (rpm)")
     axes.set_ylabel("damped natural frequency (Hz)")
     axes.set_title(title or "Campbell diagram")
-    axes.legend(loc="upper left", fontsize=8)
+    handles, labels = axes.get_legend_handles_labels()
+    figure.legend(handles, [_wrap(label, 34) for label in labels], loc="outside right upper",
+                  fontsize=7, frameon=False)
     axes.grid(alpha=0.3)
     if path is not None:
         save_figure(figure, path)
     return figure
+
+
+def _wrap(text: str, width: int) -> str:
+    import textwrap
+
+    return "\n".join(textwrap.wrap(text, width))
 
 
 def plot_bode(frequency_hz, response, path=None, title: str = "",
@@ -185,10 +235,34 @@ def plot_modal_test(result, path=None, title: str = ""):
     return figure
 
 
+#: Smallest vertical distance between two mode labels, as a fraction of the axes height.
+LABEL_SPACING = 0.045
+
+
+def spread_labels(positions, spacing: float, low: float = 0.0, high: float = 1.0):
+    """Label heights (fractions of the axes) moved apart by at least ``spacing``, each as
+    close to its wanted position as the others allow, kept within ``low`` .. ``high``."""
+    positions = np.asarray(positions, dtype=float)
+    order = np.argsort(positions)
+    placed = positions[order].copy()
+    for i in range(1, len(placed)):
+        placed[i] = max(placed[i], placed[i - 1] + spacing)
+    overflow = placed[-1] - high if len(placed) else 0.0
+    if overflow > 0:
+        placed -= overflow
+        for i in range(len(placed) - 2, -1, -1):
+            placed[i] = min(placed[i], placed[i + 1] - spacing)
+    placed = np.maximum(placed, low + spacing * np.arange(len(placed)))
+    out = np.empty_like(placed)
+    out[order] = placed
+    return out
+
+
 def plot_campbell_labelled(result, labels, path=None, title: str = ""):
     """:func:`plot_campbell` with each tracked mode named at the first speed (e.g. by
     :func:`rotormbs.linear.energy.mode_labels`); modes of equal label and nearly equal
-    frequency (an x/y pair at rest) are named once."""
+    frequency (an x/y pair at rest) are named once, and labels that would overlap are
+    moved apart (:func:`spread_labels`) with a leader line to their mode."""
     figure = plot_campbell(result, None, title)
     axes = figure.axes[0]
     start_rpm = rad_s_to_rpm(result.speeds_rad_s[0])
@@ -198,9 +272,17 @@ def plot_campbell_labelled(result, labels, path=None, title: str = ""):
         if any(label == other and abs(frequency - f) <= 0.01 * f for other, f in named):
             continue
         named.append((label, frequency))
-        axes.annotate(label, (start_rpm, frequency), textcoords="offset points",
-                      xytext=(4, 2), fontsize=6, color="0.2",
-                      bbox={"facecolor": "white", "edgecolor": "none", "alpha": 0.7, "pad": 0.5})
+    bottom, top = axes.get_ylim()
+    wanted = [(f - bottom) / (top - bottom) for _, f in named]
+    placed = spread_labels(wanted, LABEL_SPACING)
+    span = rad_s_to_rpm(result.speeds_rad_s[-1]) - start_rpm
+    for (label, frequency), height in zip(named, placed, strict=True):
+        axes.annotate(label, (start_rpm, frequency),
+                      xytext=(start_rpm + 0.02 * span, bottom + height * (top - bottom)),
+                      textcoords="data", fontsize=6, color="0.2", va="center", zorder=5,
+                      arrowprops={"arrowstyle": "-", "color": "0.5", "lw": 0.5},
+                      bbox={"facecolor": "white", "edgecolor": "none", "alpha": 0.8,
+                            "pad": 0.5})
     if path is not None:
         save_figure(figure, path)
     return figure

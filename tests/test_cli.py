@@ -35,12 +35,14 @@ def test_campbell_json_keys_and_critical_speeds(tmp_path):
     assert main(["campbell", FRISWELL, "--speeds-rpm", "0:6000:31", "--modes", "4",
                  "--out", str(tmp_path)]) == 0
     data = json.loads((tmp_path / "campbell.json").read_text())
-    assert set(data) == {"speeds_rad_s", "modes", "critical_speeds"}
+    assert set(data) == {"speeds_rad_s", "modes", "critical_speeds", "mac_threshold",
+                         "splits"}
     assert len(data["speeds_rad_s"]) == 31
     assert set(data["modes"][0]) == {"damped_frequency_rad_s", "natural_frequency_rad_s",
-                                     "log_decrement", "whirl"}
+                                     "log_decrement", "whirl", "mac", "branch"}
     assert all(len(m["whirl"]) == 31 for m in data["modes"])
-    assert set(data["critical_speeds"][0]) == {"speed_rad_s", "order", "whirl"}
+    assert set(data["critical_speeds"][0]) == {"speed_rad_s", "order", "whirl", "mode"}
+    assert data["splits"] == []  # Friswell's four modes keep their shapes over 0-6000 rpm
     # First forward critical speed: the first forward mode crosses 1x near 86.9 rad/s.
     forward = [c["speed_rad_s"] for c in data["critical_speeds"] if c["whirl"] == "forward"]
     assert forward[0] == pytest.approx(86.9, rel=5e-3)

@@ -120,7 +120,8 @@ def test_campbell_cli_on_the_pump(tmp_path):
                  "--out", str(tmp_path)])
     assert code == 0
     data = json.loads((tmp_path / "campbell.json").read_text())
-    assert set(data) == {"speeds_rad_s", "modes", "critical_speeds"}
+    assert set(data) == {"speeds_rad_s", "modes", "critical_speeds", "mac_threshold",
+                         "splits"}
     assert len(data["modes"]) == 16
     at_rest_hz = sorted(m["damped_frequency_rad_s"][0] / (2 * np.pi) for m in data["modes"])
     # Blade-row modes are among the tracked ones (x/y pairs at rest).

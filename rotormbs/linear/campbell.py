@@ -1,4 +1,12 @@
-"""Campbell diagram: modes over a speed range, tracked by MAC, with critical speeds."""
+"""Campbell diagram: modes over a speed range, tracked by MAC, with critical speeds.
+
+Each tracked mode is a column; it is followed from speed to speed by the modal assurance
+criterion (MAC) of its mode shape with the shapes at the next speed, frequency breaking
+near-ties. Where the MAC along a track falls below :data:`MAC_THRESHOLD` the track has
+lost its mode (to a mode outside the computed set, or at a coarse speed step): the track
+is split there into a new branch, the JSON lists the split, the plot does not join the
+two branches and no critical speed is interpolated across it.
+"""
 
 from __future__ import annotations
 
@@ -24,6 +32,10 @@ from .modal import (
 #: Extra modes computed at every speed so that a tracked mode that drops below another
 #: one can still be found.
 TRACKING_MARGIN = 4
+
+#: MAC between neighbouring speeds below which a tracked mode is taken to have become
+#: another mode: its branch is split there.
+MAC_THRESHOLD = 0.7
 
 #: Log decrement below which a mode counts as growing: undamped modes come out of the
 #: eigen-solver with log decrements of about +-1e-12.
@@ -62,11 +74,13 @@ class CampbellResult:
         (n_speeds, n_modes) whirl labels.
     mac
         (n_speeds, n_modes) MAC of each tracked mode with its shape at the previous speed
-        (1 at the first speed): low values flag an uncertain match.
+        (1 at the first speed).
     critical_speeds
-        Crossings of the tracked damped frequencies with the order lines.
+        Crossings of the tracked damped frequencies with the order lines, within branches.
     orders
         Excitation orders searched for critical speeds (1 = synchronous).
+    mac_threshold
+        MAC below which a track is split into a new branch (:data:`MAC_THRESHOLD`).
     """
 
     speeds_rad_s: np.ndarray
@@ -75,6 +89,7 @@ class CampbellResult:
     mac: np.ndarray
     critical_speeds: tuple[CriticalSpeed, ...]
     orders: tuple[float, ...]
+    mac_threshold: float = MAC_THRESHOLD
 
     @property
     def damped_frequency_rad_s(self) -> np.ndarray:
@@ -94,6 +109,21 @@ class CampbellResult:
         :data:`UNSTABLE_LOG_DECREMENT`; an undamped mode's round-off does not count)."""
         return self.log_decrement < UNSTABLE_LOG_DECREMENT
 
+    @property
+    def branch(self) -> np.ndarray:
+        """(n_speeds, n_modes) branch number of each point of a track: 0 from the first
+        speed, one more after each split (MAC below :attr:`mac_threshold`)."""
+        return np.cumsum(self.mac < self.mac_threshold, axis=0)
+
+    @property
+    def splits(self) -> list[dict]:
+        """Where a track was split: mode (track index), the speeds (rad/s) on either side
+        and the MAC between them."""
+        return [{"mode": int(k), "speed_rad_s": float(self.speeds_rad_s[i]),
+                 "previous_speed_rad_s": float(self.speeds_rad_s[i - 1]),
+                 "mac": float(self.mac[i, k])}
+                for i, k in zip(*np.nonzero(self.mac < self.mac_threshold), strict=True)]
+
     def to_dict(self) -> dict:
         """JSON-ready dictionary (keys as documented in the README)."""
         return {
@@ -104,13 +134,18 @@ class CampbellResult:
                     "natural_frequency_rad_s": self.natural_frequency_rad_s[:, k].tolist(),
                     "log_decrement": self.log_decrement[:, k].tolist(),
                     "whirl": [row[k] for row in self.whirl],
+                    "mac": self.mac[:, k].tolist(),
+                    "branch": self.branch[:, k].tolist(),
                 }
                 for k in range(self.eigenvalues.shape[1])
             ],
             "critical_speeds": [
-                {"speed_rad_s": c.speed_rad_s, "order": c.order, "whirl": c.whirl}
+                {"speed_rad_s": c.speed_rad_s, "order": c.order, "whirl": c.whirl,
+                 "mode": c.mode}
                 for c in self.critical_speeds
             ],
+            "mac_threshold": self.mac_threshold,
+            "splits": self.splits,
         }
 
     def to_json(self) -> str:
@@ -135,12 +170,16 @@ def _track(previous: ModalResult, current: ModalResult, n_tracks: int):
     return order, mac[rows, cols][np.argsort(rows)]
 
 
-def _critical_speeds(speeds, damped, whirl, orders) -> list[CriticalSpeed]:
+def _critical_speeds(speeds, damped, whirl, orders, joined=None) -> list[CriticalSpeed]:
+    """Crossings of each track with each order line; ``joined[i + 1, k]`` False where
+    track k is split between speeds i and i + 1 (no crossing interpolated there)."""
     found = []
     for order in orders:
         for mode in range(damped.shape[1]):
             residual = damped[:, mode] - order * speeds
             for i in range(len(speeds) - 1):
+                if joined is not None and not joined[i + 1, mode]:
+                    continue
                 r0, r1 = residual[i], residual[i + 1]
                 if r0 == 0.0 or (r0 > 0.0) != (r1 > 0.0):
                     if r1 == r0:
@@ -170,6 +209,7 @@ def campbell(
     n_modes: int = 8,
     orders: Sequence[float] = (1.0,),
     solver: EigenSolver | None = None,
+    mac_threshold: float = MAC_THRESHOLD,
 ) -> CampbellResult:
     """Campbell diagram: the ``n_modes`` lowest modes at the first speed, tracked by MAC.
 
@@ -185,8 +225,12 @@ def campbell(
         Excitation orders for the critical speeds (1 = synchronous unbalance).
     solver
         Eigen-solver choice (default :class:`EigenSolver()`: automatic).
+    mac_threshold
+        MAC between neighbouring speeds below which a track is split into a new branch.
     """
     n_modes = _check_n_modes(n_modes)
+    if not 0.0 <= mac_threshold <= 1.0:
+        raise AnalysisError(f"mac_threshold must be within 0 to 1, got {mac_threshold!r}")
     speeds = _check_speeds(speeds_rad_s)
     for order in orders:
         if not order > 0:
@@ -222,8 +266,9 @@ def campbell(
         whirl.append(previous.whirl)
     whirl = tuple(tuple(row) for row in whirl)
     orders = tuple(float(o) for o in orders)
-    crit = _critical_speeds(speeds, eigenvalues.imag, whirl, orders)
-    return CampbellResult(speeds, eigenvalues, whirl, mac, tuple(crit), orders)
+    crit = _critical_speeds(speeds, eigenvalues.imag, whirl, orders, mac >= mac_threshold)
+    return CampbellResult(speeds, eigenvalues, whirl, mac, tuple(crit), orders,
+                          mac_threshold=float(mac_threshold))
 
 
 def _subset(result: ModalResult, columns: np.ndarray) -> ModalResult:
