@@ -22,7 +22,8 @@ series. A frame holds, in the model frame (z the shaft axis, m):
 Every point carries ``displacement_m`` (x, y from the rotor's lateral motion, z from blade
 flap; ParaView's Warp By Vector with a scale factor magnifies it), every cell ``part``
 (0 shaft, 1 turbo, 2 disk, 3 blade, 4 bearing; :data:`PARTS`), and every frame the field
-data ``time_s``, ``speed_rad_s``, ``speed_rpm`` and ``rotor_angle_rad``.
+data ``time_s``, ``speed_rad_s``, ``speed_rpm`` (and a run-up's ``rotor_angle_rad``;
+a mode's ``damped_frequency_hz``, ``phase_deg``, ``mode_amplitude_m``).
 
 A run-up records the shaft's nodes only (``node_z_m``, ``node_x_m``, ``node_y_m`` of
 ``runup.npz``; the disk and bearing stations when the nodes were not recorded): the turbo
@@ -372,8 +373,9 @@ def mode_series(modes, system, out_dir, n_modes: int | None = None, frames: int 
 
     Frame k shows Re(phi exp(i 2 pi k / frames)), i.e. the mode shape's real part times
     cos and its imaginary part times -sin of the phase, so the nodes trace the whirl
-    orbits; its time is the phase over the damped frequency (s), and the rotor turns by the
-    speed times that time.
+    orbits; its time is the phase over the damped frequency (s). The blades stay at their
+    rest angles (the spin, often many times the whirl frequency, would alias at this frame
+    rate), so the frames carry no ``rotor_angle_rad``.
 
     Parameters
     ----------
@@ -421,12 +423,11 @@ def mode_series(modes, system, out_dir, n_modes: int | None = None, frames: int 
             t = phase / (2.0 * math.pi) * period
             field = {"time_s": t, "speed_rad_s": modes.speed_rad_s,
                      "speed_rpm": rad_s_to_rpm(modes.speed_rad_s),
-                     "rotor_angle_rad": modes.speed_rad_s * t,
                      "damped_frequency_hz": omega / (2.0 * math.pi),
                      "phase_deg": math.degrees(phase), "mode_amplitude_m": amplitude_m}
             relative = f"vtk/mode_{k + 1:02d}_{frame:03d}.vtp"
-            written.append(_write_frame(scene, out / relative, field, lateral,
-                                        modes.speed_rad_s * t, np.zeros(0), np.zeros((0, 2))))
+            written.append(_write_frame(scene, out / relative, field, lateral, 0.0,
+                                        np.zeros(0), np.zeros((0, 2))))
             entries.append((t, relative))
         written.append(write_pvd(out / f"mode_{k + 1:02d}.pvd", entries))
     return written
