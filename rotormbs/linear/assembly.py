@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 
-from ..errors import AnalysisError, ModelError
+from ..errors import AnalysisError, ModelError, guard_numerics
 from ..model import RotorModel
 from .blade import assemble_blade, blade_root_transformation
 from .dofs import DOF_INDEX, DOF_NAMES, DOFS_PER_NODE, RX, RY, X, Y
@@ -359,24 +359,29 @@ def _body_meshes(model: RotorModel, shaft_extra, turbo_extra) -> ModelMesh:
     return ModelMesh(tuple(bodies))
 
 
-def _sorted_stations(model: RotorModel, stations) -> tuple[list[float], list[float]]:
-    shaft_extra, turbo_extra = [], []
-    for number, station in enumerate(stations, start=1):
-        item = f"station {number}"
-        body, z = split_station(station, item)
+def check_station(model: RotorModel, station, item: str = "station") -> tuple[str, float]:
+    """``(body, z)`` of a station (as :func:`split_station` reads it) that lies on one of
+    the model's bodies; otherwise an :class:`AnalysisError` that names ``item``."""
+    body, z = split_station(station, item)
+    try:
         if body == "shaft":
             model._check_on_shaft(item, z)
-            shaft_extra.append(z)
         elif model.turbo is not None and body == model.turbo.name:
-            try:
-                model.turbo.check_on_body(item, z)
-            except ModelError as err:
-                raise AnalysisError(str(err)) from None
-            turbo_extra.append(z)
+            model.turbo.check_on_body(item, z)
         else:
             raise AnalysisError(
                 f"{item}: unknown body {body!r}; the model has {', '.join(model.body_names)}"
             )
+    except ModelError as err:
+        raise AnalysisError(str(err)) from None
+    return body, z
+
+
+def _sorted_stations(model: RotorModel, stations) -> tuple[list[float], list[float]]:
+    shaft_extra, turbo_extra = [], []
+    for number, station in enumerate(stations, start=1):
+        body, z = check_station(model, station, f"station {number}")
+        (shaft_extra if body == "shaft" else turbo_extra).append(z)
     return shaft_extra, turbo_extra
 
 
@@ -387,6 +392,7 @@ def model_mesh(model: RotorModel, stations: Iterable = ()) -> ModelMesh:
     return _body_meshes(model, *_sorted_stations(model, list(stations)))
 
 
+@guard_numerics("assembly")
 def assemble(
     model: RotorModel, stations: Iterable = (), beam_theory: str = "timoshenko"
 ) -> LinearSystem:

@@ -26,7 +26,7 @@ import numpy as np
 import scipy.linalg as la
 from scipy.signal import find_peaks
 
-from ..errors import AnalysisError
+from ..errors import AnalysisError, guard_numerics
 from ..model import RotorModel
 from .assembly import LinearSystem, assemble, station_text
 from .dofs import DOF_NAMES
@@ -175,6 +175,7 @@ def _receptance_at_rest(system: LinearSystem, speed: float, load, i_out: int) ->
     return complex(np.linalg.solve(stiffness, load)[i_out])
 
 
+@guard_numerics("modal test")
 def modal_test(
     model: RotorModel,
     input: tuple,

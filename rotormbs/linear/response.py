@@ -16,7 +16,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from ..errors import AnalysisError
+from ..errors import AnalysisError, guard_numerics
 from ..model import RotorModel, Unbalance
 from .assembly import LinearSystem, assemble
 from .dofs import DOF_NAMES
@@ -288,6 +288,7 @@ class FrfResult:
         write_json(path, self.to_dict())
 
 
+@guard_numerics("frequency response")
 def frf(
     model: RotorModel | LinearSystem,
     speed_rad_s: float,
@@ -372,6 +373,7 @@ class UnbalanceResult:
         write_json(path, self.to_dict())
 
 
+@guard_numerics("unbalance response")
 def unbalance_response(
     model: RotorModel,
     speeds_rad_s: Sequence[float],

@@ -10,7 +10,6 @@ Formats in ``docs/coupling.md``. :func:`load_structure` gives a
 from __future__ import annotations
 
 import json
-import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -18,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import ModelError
+from ..model.reader import read_text_file, read_toml
 from ..model.validators import _check_keys, _non_negative, _number
 from .structure import RIGID_DOF_NAMES, Joint, LumpedStructure, Spring
 from .structure_modes import StructureModes
@@ -180,14 +180,7 @@ def load_structure(path):
 
     Returns ``(structure, settings)`` as :func:`structure_from_dict`.
     """
-    path = Path(path)
-    try:
-        document = tomllib.loads(path.read_text(encoding="utf-8"))
-    except OSError as err:
-        raise ModelError(f"{path}: cannot read model file ({err.strerror})") from None
-    except tomllib.TOMLDecodeError as err:
-        raise ModelError(f"{path}: not valid TOML: {err}") from None
-    return structure_from_dict(document, source=str(path))
+    return structure_from_dict(read_toml(path), source=str(Path(path)))
 
 
 def _vector(name: str, value, length: int | None = None) -> np.ndarray:
@@ -264,10 +257,9 @@ def structure_modes_from_dict(data: Mapping, source: str = "<modes>") -> Structu
 def load_structure_modes(path) -> StructureModes:
     """Read a tabulated-modes JSON file (format in ``docs/coupling.md``)."""
     path = Path(path)
+    text = read_text_file(path, "structure modes file")
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except OSError as err:
-        raise ModelError(f"{path}: cannot read structure modes file ({err.strerror})") from None
+        data = json.loads(text)
     except json.JSONDecodeError as err:
         raise ModelError(f"{path}: not valid JSON: {err}") from None
     return structure_modes_from_dict(data, source=str(path))

@@ -68,6 +68,17 @@ class MagneticBearingLaw:
         _non_negative("derivative_filter_time_constant", self.derivative_filter_time_constant, "s")
         if self.saturation_current is not None:
             _positive("saturation_current", self.saturation_current, "A")
+        try:
+            stiffness, gain = self.position_stiffness, self.current_gain
+        except (OverflowError, ZeroDivisionError):
+            stiffness = gain = math.inf
+        if not (math.isfinite(stiffness) and math.isfinite(gain) and gain > 0.0):
+            raise ModelError(
+                f"gap {self.gap:g} m: the magnet's position stiffness k_s (gap**3) and current "
+                f"gain k_i (gap**2) are not finite and non-zero in double precision, got "
+                f"k_s = {stiffness:g} N/m, k_i = {gain:g} N/A; expected a gap of micrometres "
+                "to millimetres"
+            )
 
     @property
     def _magnet_constant(self) -> float:

@@ -252,6 +252,29 @@ def model_from_dict(document: Mapping, source: str = "<model>") -> RotorModel:
         )
 
 
+def read_text_file(path, what: str = "model file") -> str:
+    """The text of a UTF-8 file; a file that cannot be read, or is not UTF-8 text, raises a
+    :class:`ModelError` naming it (``what`` says what it should be)."""
+    path = Path(path)
+    try:
+        return path.read_text(encoding="utf-8")
+    except OSError as err:
+        raise ModelError(f"{path}: cannot read {what} ({err.strerror})") from None
+    except UnicodeDecodeError as err:
+        raise ModelError(f"{path}: expected a {what} in UTF-8 text, got byte "
+                         f"0x{err.object[err.start]:02x} at offset {err.start} that is not "
+                         "UTF-8") from None
+
+
+def read_toml(path) -> dict:
+    """The parsed TOML document of a model file (every table, the rotor's and others')."""
+    text = read_text_file(path)
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        raise ModelError(f"{Path(path)}: not valid TOML: {err}") from None
+
+
 def load_model(path) -> RotorModel:
     """Load and validate a model file (TOML, SI units).
 
@@ -260,13 +283,4 @@ def load_model(path) -> RotorModel:
     ModelError
         With a one-line message naming the file, the item and the field.
     """
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise ModelError(f"{path}: cannot read model file ({err.strerror})") from None
-    try:
-        document = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
-        raise ModelError(f"{path}: not valid TOML: {err}") from None
-    return model_from_dict(document, source=str(path))
+    return model_from_dict(read_toml(path), source=str(Path(path)))

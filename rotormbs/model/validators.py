@@ -10,12 +10,18 @@ import math
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 
-from ..errors import ModelError
+from ..errors import ModelError, _numerical_reason
+
+#: Whole numbers beyond this are refused: numpy cannot hold them as 64-bit integers.
+_LARGEST_INTEGER = 2**63 - 1
 
 
 def _number(name: str, value, unit: str = "") -> float:
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise ModelError(f"{name} must be a number{_in(unit)}, got {value!r}")
+    if isinstance(value, int) and abs(value) > _LARGEST_INTEGER:
+        raise ModelError(f"{name} must be a number{_in(unit)} written as a float (e.g. "
+                         f"{float(value):g}) when it is this large, got the integer {value}")
     if not math.isfinite(value):
         raise ModelError(f"{name} must be finite, got {value!r}")
     return float(value)
@@ -45,11 +51,14 @@ def _sp(unit: str) -> str:
 
 @contextmanager
 def _where(prefix: str) -> Iterator[None]:
-    """Prefix any ModelError raised inside with ``prefix: `` (file, item)."""
+    """Prefix any ModelError raised inside with ``prefix: `` (file, item); an overflow or
+    underflow of the item's derived quantities (areas, masses) becomes one too."""
     try:
         yield
     except ModelError as err:
         raise ModelError(f"{prefix}: {err}") from None
+    except (OverflowError, ZeroDivisionError, FloatingPointError) as err:
+        raise ModelError(f"{prefix}: {_numerical_reason(err)}") from None
 
 
 def _whole(name: str, value, minimum: int) -> int:

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as la
 
+from ...errors import guard_numerics
 from ..structure import LumpedStructure
 from ..structure_modes import StructureModes
 from .direct import assemble_direct
@@ -93,6 +94,7 @@ def relative_error(approximate: MemberLoad, reference: MemberLoad) -> float:
                  / np.max(np.abs(reference.load)))
 
 
+@guard_numerics("structure-rotor convergence study")
 def convergence_study(structure: LumpedStructure, rotor: RotorModes, speed_rad_s: float,
                       frequencies_hz, member: str, force_position: float,
                       spin_axis: str = "reference", damping: RayleighDamping | None = None,
@@ -133,6 +135,7 @@ def structure_modes_for(structure: LumpedStructure, rotors: Sequence[RotorModes]
                            [r.reference_position for r in rotors])
 
 
+@guard_numerics("structure-rotor coupling study")
 def coupling_study(
     structure: StructureModes,
     rotor: RotorModes,
