@@ -33,9 +33,30 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message}\n")
 
 
+_EPILOG = """\
+values, the same in every command:
+  --speed-rpm S              one speed (rpm)
+  --speeds-rpm START:STOP:N  N speeds (rpm), or one: --speeds-rpm S
+  --to-rpm N                 final speed of a run-up profile (rpm)
+  --freq-hz START:STOP:N     frequencies (Hz)
+  --station [BODY@]POS       a station: POS in m on the shaft, turbo@POS on the turbo
+  --input/--output STATION:DOF  a point, DOF one of x, y, rx, ry
+  --out DIR                  output folder, checked before any computation
+bad input: exit code 2 and one line on stderr; exit code 1: a run ended early or a check
+failed (its files are written). 'rotormbs COMMAND --help' shows a command's options.
+"""
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="rotormbs", description=__doc__.splitlines()[0])
-    commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    from . import __version__
+    from .commands.arguments import add_wrong_form_hints
+
+    parser = _Parser(prog="rotormbs", description="Flexible rotor dynamics: rotormbs COMMAND "
+                     "MODEL ... --out DIR", epilog=_EPILOG,
+                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=f"rotormbs {__version__}")
+    commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser,
+                                     metavar="COMMAND", title="commands")
 
     def command(name, handler, help_text, positional=("model", "model file (TOML, SI units)"),
                 out_required=True):
@@ -48,12 +69,16 @@ def build_parser() -> argparse.ArgumentParser:
 
     for name in COMMAND_MODULES:
         import_module(f"rotormbs.commands.{name}").register(command)
+    for name, sub in commands.choices.items():
+        add_wrong_form_hints(sub, name)
     return parser
 
 
 def main(argv=None) -> int:
+    from .commands.arguments import join_negative_values
+
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(join_negative_values(sys.argv[1:] if argv is None else argv))
     try:
         written = args.handler(args)
     except (ModelError, AnalysisError) as err:
@@ -62,6 +87,13 @@ def main(argv=None) -> int:
             print(f"wrote {path}")
         print(f"rotormbs {args.command}: error: {err}", file=sys.stderr)
         return EXIT_INCOMPLETE if partial is not None else EXIT_BAD_INPUT
+    except OSError as err:
+        # the output folder was checked before the computation; this is a write that
+        # failed after it (disk full, folder removed)
+        where = f"{err.filename}: " if err.filename else ""
+        print(f"rotormbs {args.command}: error: {where}cannot write the result "
+              f"({err.strerror or err})", file=sys.stderr)
+        return EXIT_BAD_INPUT
     except KeyboardInterrupt:
         print(f"rotormbs {args.command}: interrupted; files already written are complete",
               file=sys.stderr)

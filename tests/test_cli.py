@@ -23,10 +23,12 @@ def test_modal_json_keys_and_values(tmp_path):
     assert main(["modal", FRISWELL, "--speed-rpm", "0", "--modes", "6", "--out",
                  str(tmp_path)]) == 0
     data = json.loads((tmp_path / "modal.json").read_text())
-    assert set(data) == {"speed_rad_s", "modes"}
+    assert set(data) == {"speed_rad_s", "stable", "diverging_roots_1_s", "modes"}
     assert len(data["modes"]) == 6
     assert set(data["modes"][0]) == {"natural_frequency_rad_s", "damped_frequency_rad_s",
-                                     "damping_ratio", "log_decrement", "whirl"}
+                                     "damping_ratio", "log_decrement", "real_part_1_s",
+                                     "stable", "whirl"}
+    assert data["stable"] is True and data["diverging_roots_1_s"] == []
     assert data["modes"][0]["natural_frequency_rad_s"] == pytest.approx(86.66, rel=1e-3)
     assert _png(tmp_path / "modal.png")
 
@@ -35,11 +37,13 @@ def test_campbell_json_keys_and_critical_speeds(tmp_path):
     assert main(["campbell", FRISWELL, "--speeds-rpm", "0:6000:31", "--modes", "4",
                  "--out", str(tmp_path)]) == 0
     data = json.loads((tmp_path / "campbell.json").read_text())
-    assert set(data) == {"speeds_rad_s", "modes", "critical_speeds", "mac_threshold",
-                         "splits"}
+    assert set(data) == {"speeds_rad_s", "stable", "diverging_roots_1_s", "modes",
+                         "critical_speeds", "mac_threshold", "splits"}
     assert len(data["speeds_rad_s"]) == 31
     assert set(data["modes"][0]) == {"damped_frequency_rad_s", "natural_frequency_rad_s",
-                                     "log_decrement", "whirl", "mac", "branch"}
+                                     "log_decrement", "real_part_1_s", "stable", "whirl",
+                                     "mac", "branch"}
+    assert data["stable"] == [True] * 31
     assert all(len(m["whirl"]) == 31 for m in data["modes"])
     assert set(data["critical_speeds"][0]) == {"speed_rad_s", "order", "whirl", "mode"}
     assert data["splits"] == []  # Friswell's four modes keep their shapes over 0-6000 rpm
@@ -62,7 +66,7 @@ def test_frf_json_keys(tmp_path):
 
 def test_unbalance_writes_json_and_png(tmp_path):
     assert main(["unbalance", str(MODELS / "jeffcott.toml"), "--speeds-rpm", "0:4000:81",
-                 "--output", "0.3", "--out", str(tmp_path)]) == 0
+                 "--station", "0.3", "--out", str(tmp_path)]) == 0
     data = json.loads((tmp_path / "unbalance.json").read_text())
     peak = data["speeds_rad_s"][int(np.argmax(data["major_semi_axis_m"]))]
     critical = rotormbs.modal(rotormbs.load_model(MODELS / "jeffcott.toml"), peak, 2)

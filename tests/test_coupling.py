@@ -310,8 +310,10 @@ def test_cli_couple_bad_speed_is_one_line(tmp_path, capsys):
     code = main(["couple", str(MODELS / "strom_fan.toml"), "--freq-hz", "0.5:25:5",
                  "--speed-rpm", "0:100:3", "--out", str(tmp_path)])
     assert code == 2
-    assert capsys.readouterr().err.strip().endswith(
-        "--speed-rpm: expected one speed >= 0 rpm, got '0:100:3'")
+    assert capsys.readouterr().err == (
+        "rotormbs couple: error: --speed-rpm: expected one speed >= 0 rpm, got the range "
+        "'0:100:3'; START:STOP:N speeds are --speeds-rpm, of campbell, unbalance and "
+        "validate\n")
 
 
 def test_example_trends_stated_in_docs(example):

@@ -92,7 +92,7 @@ def test_good_model_loads(tmp_path):
          "x.toml: bearing 1: kxx must be a number (in N/m), got 'stiff'"),
         ("[rotor]", "[rotr]",
          "x.toml: unknown key 'rotr'; valid keys: bearing, blade_row, disk, joint, materials, "
-         "rotor, shaft, structure, turbo, unbalance"),
+         "rotor, shaft, stability, structure, turbo, unbalance"),
         ("[[bearing]]\nposition = 0.0", '[[bearing]]\ntype = "fluid"\nposition = 0.0',
          "x.toml: bearing 1: type must be one of spring, amb, rigid, got 'fluid'"),
     ],
@@ -140,26 +140,28 @@ def test_cli_bad_model_is_one_line_exit_2(tmp_path, capsys):
     [
         (["campbell", "{model}", "--speeds-rpm", "0:5000", "--out", "{out}"],
          "rotormbs campbell: error: --speeds-rpm: expected START:STOP:N with STOP > START and "
-         "N >= 2 (e.g. 0:10000:51), got '0:5000'\n"),
+         "2 <= N <= 100000 (e.g. 0:10000:51), got '0:5000'\n"),
         (["frf", "{model}", "--speed-rpm", "0", "--input", "0.5:z", "--output", "0.5:x",
           "--freq-hz", "1:100:10", "--out", "{out}"],
          "rotormbs frf: error: --input: expected [BODY@]POS:DOF with POS in m and DOF one of "
          "x, y, rx, ry (e.g. 0.5:x or turbo@0.34:x), got '0.5:z'\n"),
         (["frf", "{model}", "--speed-rpm", "0", "--input", "2.5:x", "--output", "0.5:x",
           "--freq-hz", "1:100:10", "--out", "{out}"],
-         "rotormbs frf: error: station 1: position 2.5 m is off the shaft (0 to 1 m)\n"),
+         "rotormbs frf: error: --input: position 2.5 m is off the shaft (0 to 1 m)\n"),
         (["unbalance", "{model}", "--speeds-rpm", "0:1000:10", "--unbalance", "0.5:1e-4",
-          "--output", "0.5", "--out", "{out}"],
+          "--station", "0.5", "--out", "{out}"],
          "rotormbs unbalance: error: --unbalance: expected POS:MASS_TIMES_ECC:PHASE_DEG "
          "(m, kg m, deg; e.g. 0.5:1e-4:0), got '0.5:1e-4'\n"),
-        (["unbalance", "{model}", "--speeds-rpm", "0:1000:10", "--output", "0.5", "--out",
+        (["unbalance", "{model}", "--speeds-rpm", "0:1000:10", "--station", "0.5", "--out",
           "{out}"],
          "rotormbs unbalance: error: unbalance response: no unbalance given and the model "
          "has none\n"),
         (["modal", "{model}", "--speed-rpm", "-100", "--out", "{out}"],
          "rotormbs modal: error: --speed-rpm: speeds must not be negative, got -100 rpm\n"),
         (["modal", "{model}", "--speed-rpm", "0:1000:5", "--out", "{out}"],
-         "rotormbs modal: error: --speed-rpm: expected one speed >= 0 rpm, got '0:1000:5'\n"),
+         "rotormbs modal: error: --speed-rpm: expected one speed >= 0 rpm, got the range "
+         "'0:1000:5'; START:STOP:N speeds are --speeds-rpm, of campbell, unbalance and "
+         "validate\n"),
         (["campbell", "{model}", "--speeds-rpm", "0:1000:5", "--orders", "1,x", "--out",
           "{out}"],
          "rotormbs campbell: error: --orders: expected positive numbers separated by commas "
@@ -177,16 +179,16 @@ def test_cli_bad_model_is_one_line_exit_2(tmp_path, capsys):
          "rotormbs frf: error: --freq-hz: frequencies must not be negative, got "
          "'-10:100:10'\n"),
         (["unbalance", "{model}", "--speeds-rpm", "0:1000:10", "--unbalance", "abc:1e-4:0",
-          "--output", "0.5", "--out", "{out}"],
+          "--station", "0.5", "--out", "{out}"],
          "rotormbs unbalance: error: --unbalance: expected POS:MASS_TIMES_ECC:PHASE_DEG "
          "(m, kg m, deg; e.g. 0.5:1e-4:0), got 'abc:1e-4:0'\n"),
         (["unbalance", "{model}", "--speeds-rpm", "0:1000:10", "--unbalance", "0.5:1e-4:0",
-          "--output", "abc", "--out", "{out}"],
-         "rotormbs unbalance: error: --output: expected a shaft position in m (e.g. 0.5), "
+          "--station", "abc", "--out", "{out}"],
+         "rotormbs unbalance: error: --station: expected a shaft position in m (e.g. 0.5), "
          "got 'abc'\n"),
         (["unbalance", "{model}", "--speeds-rpm", "0:1000:10", "--unbalance", "0.5:1e-4:0",
-          "--output", "turbo@0.5", "--out", "{out}"],
-         "rotormbs unbalance: error: --output: expected a shaft position in m (e.g. 0.5), "
+          "--station", "turbo@0.5", "--out", "{out}"],
+         "rotormbs unbalance: error: --station: expected a shaft position in m (e.g. 0.5), "
          "got 'turbo@0.5'\n"),
     ],
 )

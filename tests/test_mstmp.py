@@ -120,9 +120,10 @@ def test_campbell_cli_on_the_pump(tmp_path):
                  "--out", str(tmp_path)])
     assert code == 0
     data = json.loads((tmp_path / "campbell.json").read_text())
-    assert set(data) == {"speeds_rad_s", "modes", "critical_speeds", "mac_threshold",
-                         "splits"}
+    assert set(data) == {"speeds_rad_s", "stable", "diverging_roots_1_s", "modes",
+                         "critical_speeds", "mac_threshold", "splits"}
     assert len(data["modes"]) == 16
+    assert data["stable"] == [True] * 6  # the AMBs levitate the pump at every speed
     at_rest_hz = sorted(m["damped_frequency_rad_s"][0] / (2 * np.pi) for m in data["modes"])
     # Blade-row modes are among the tracked ones (x/y pairs at rest).
     assert sum(abs(f - 885.7) < 2 for f in at_rest_hz) == 2
@@ -135,10 +136,10 @@ def test_campbell_cli_on_the_pump(tmp_path):
          "rotormbs modaltest: error: --input: expected [BODY@]POS:DOF with POS in m and DOF "
          "one of x, y, rx, ry (e.g. 0.5:x or turbo@0.34:x), got 'turbo@0.34:z'\n"),
         (["--input", "rotor@0.34:x"],
-         "rotormbs modaltest: error: station 1: unknown body 'rotor'; the model has shaft, "
+         "rotormbs modaltest: error: --input: unknown body 'rotor'; the model has shaft, "
          "turbo\n"),
         (["--input", "turbo@0.1:x"],
-         "rotormbs modaltest: error: station 1: position 0.1 m is off the turbo (0.3 to "
+         "rotormbs modaltest: error: --input: position 0.1 m is off the turbo (0.3 to "
          "0.42 m)\n"),
         (["--loss-factor", "-1"],
          "rotormbs modaltest: error: --loss-factor: expected a number >= 0 (e.g. 0.005), "

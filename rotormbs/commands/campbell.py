@@ -6,7 +6,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .arguments import output_folder, parse_orders, parse_speeds, positive_count
+from .arguments import (
+    output_folder,
+    parse_orders,
+    parse_speeds,
+    positive_count,
+    warn,
+    warn_fewer_modes,
+)
 
 
 def _run(args) -> list[Path]:
@@ -16,12 +23,14 @@ def _run(args) -> list[Path]:
     from ..model import load_model
     from ..plot import plot_campbell_labelled
 
+    out = output_folder(args)
     model = load_model(args.model)
     speeds = parse_speeds(args.speeds_rpm, "--speeds-rpm")
     orders = parse_orders(args.orders, "--orders")
     system = assemble(model)
     result = campbell(system, speeds, n_modes=args.modes, orders=orders)
-    out = output_folder(args)
+    warn_fewer_modes(args.command, args.modes, result.eigenvalues.shape[1])
+    warn(args.command, result.instability())
     result.save(out / "campbell.json")
     _, labels, _ = mode_labels(system, speeds[0], args.modes)
     plot_campbell_labelled(result, labels, out / "campbell.png",

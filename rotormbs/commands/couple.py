@@ -26,6 +26,7 @@ def _run(args) -> list[Path]:
     )
     from ..plot_coupling import plot_convergence, plot_load_amplification
 
+    out = output_folder(args)
     data = load_coupling_input(args.model)
     overrides = {key: value for key, value in (("structure_modes", args.structure_modes),
                                                ("rotor_modes", args.rotor_modes))
@@ -48,7 +49,6 @@ def _run(args) -> list[Path]:
     study = coupling_study(structure, rotor, speed, freqs, settings.member,
                            settings.force_position, settings.spin_axis, data.damping,
                            convergence, settings.spinning_disks)
-    out = output_folder(args)
     written = [out / "couple.json"]
     study.save(written[0])
     for kind in ("interaction", "gyroscopic"):

@@ -14,12 +14,12 @@ def _run(args) -> list[Path]:
     from ..model import load_model
     from ..plot import plot_frf
 
+    out = output_folder(args)
     model = load_model(args.model)
     speed = parse_speed(args.speed_rpm, "--speed-rpm")
-    result = frf(model, speed, parse_point(args.input, "--input"),
-                 parse_point(args.output, "--output"),
+    result = frf(model, speed, parse_point(args.input, "--input", model),
+                 parse_point(args.output, "--output", model),
                  parse_frequencies(args.freq_hz, "--freq-hz"))
-    out = output_folder(args)
     result.save(out / "frf.json")
     plot_frf(result, out / "frf.png")
     return [out / "frf.json", out / "frf.png"]

@@ -4,17 +4,9 @@ shapes), with ``--vtk`` also ``mode_NN.pvd`` (:func:`rotormbs.export_vtk.mode_se
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
-from .arguments import output_folder, parse_speed, positive_count
-
-
-def _warn_divergence(roots, command: str) -> None:
-    if len(roots):
-        print(f"rotormbs {command}: warning: {len(roots)} real eigenvalue(s) > 0 "
-              f"(largest {max(roots):.4g} 1/s): the rotor diverges statically; check the "
-              f"bearing stiffness (an AMB needs k_i*kp > |k_s|)", file=sys.stderr)
+from .arguments import output_folder, parse_speed, positive_count, warn, warn_fewer_modes
 
 
 def _run(args) -> list[Path]:
@@ -23,12 +15,14 @@ def _run(args) -> list[Path]:
     from ..model import load_model
     from ..plot import plot_body_modes, plot_modes
 
+    out = output_folder(args)
     model = load_model(args.model)
     speed = parse_speed(args.speed_rpm, "--speed-rpm")
     system = assemble(model)
     result = modal(system, speed, n_modes=args.modes)
-    _warn_divergence(result.diverging_roots, args.command)
-    out = output_folder(args)
+    warn_fewer_modes(args.command, args.modes, len(result.eigenvalues))
+    if not result.stable:
+        warn(args.command, f"unstable at {args.speed_rpm} rpm: {result.instability()}")
     result.save(out / "modal.json")
     title = f"{model.name}: mode shapes at {args.speed_rpm} rpm"
     if system.bodies is None:

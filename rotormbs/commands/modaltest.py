@@ -23,10 +23,10 @@ from .arguments import (
 )
 
 
-def parse_body_point(text: str, flag: str) -> tuple:
+def parse_body_point(text: str, flag: str, model=None) -> tuple:
     """``[BODY@]POS:DOF`` to ``(position_m, dof)`` or ``(body, position_m, dof)``, the
     points of :func:`rotormbs.linear.modaltest.modal_test`."""
-    station, dof = parse_point(text, flag)
+    station, dof = parse_point(text, flag, model)
     return (*station, dof) if isinstance(station, tuple) else (station, dof)
 
 
@@ -35,14 +35,14 @@ def _run(args) -> list[Path]:
     from ..model import load_model
     from ..plot import plot_modal_test
 
+    out = output_folder(args)
     model = load_model(args.model)
     speed = parse_speed(args.speed_rpm, "--speed-rpm")
     freqs = parse_frequencies(args.freq_hz, "--freq-hz")
     loss_factor = parse_non_negative(args.loss_factor, "--loss-factor", example="0.005")
-    result = modal_test(model, parse_body_point(args.input, "--input"),
-                        parse_body_point(args.output, "--output"), freqs, speed_rad_s=speed,
-                        free_free=args.free_free, loss_factor=loss_factor)
-    out = output_folder(args)
+    result = modal_test(model, parse_body_point(args.input, "--input", model),
+                        parse_body_point(args.output, "--output", model), freqs,
+                        speed_rad_s=speed, free_free=args.free_free, loss_factor=loss_factor)
     result.save(out / "modaltest.json")
     plot_modal_test(result, out / "modaltest.png",
                     title=f"{model.name}: modal test, "

@@ -1,12 +1,18 @@
 """``rotormbs unbalance MODEL --speeds-rpm START:STOP:N [--unbalance POS:ME:PHASE ...]
---output POS --out DIR``: synchronous unbalance response over speed at a shaft station;
+--station POS --out DIR``: synchronous unbalance response over speed at a shaft station;
 writes ``unbalance.json`` and ``unbalance.png``."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from .arguments import output_folder, parse_shaft_position, parse_speeds, parse_unbalance
+from .arguments import (
+    output_folder,
+    parse_shaft_position,
+    parse_speeds,
+    parse_unbalance,
+    refuse_option,
+)
 
 
 def _run(args) -> list[Path]:
@@ -14,12 +20,12 @@ def _run(args) -> list[Path]:
     from ..model import load_model
     from ..plot import plot_unbalance
 
+    out = output_folder(args)
     model = load_model(args.model)
     speeds = parse_speeds(args.speeds_rpm, "--speeds-rpm")
-    unbalances = [parse_unbalance(u, "--unbalance") for u in args.unbalance] or None
-    output = parse_shaft_position(args.output, "--output")
+    unbalances = [parse_unbalance(u, "--unbalance", model) for u in args.unbalance] or None
+    output = parse_shaft_position(args.station, "--station", model)
     result = unbalance_response(model, speeds, output, unbalances)
-    out = output_folder(args)
     result.save(out / "unbalance.json")
     plot_unbalance(result, out / "unbalance.png",
                    title=f"{model.name}: unbalance response at {output:g} m")
@@ -33,4 +39,8 @@ def register(command) -> None:
     sub.add_argument("--unbalance", action="append", default=[],
                      help="POS:MASS_TIMES_ECC:PHASE_DEG (m, kg m, deg); repeatable; "
                           "default: the model's [[unbalance]] items")
-    sub.add_argument("--output", required=True, help="shaft station position (m)")
+    sub.add_argument("--station", required=True,
+                     help="shaft station POS (m) whose orbit is reported (e.g. 0.5)")
+    refuse_option(sub, "--output", "unbalance reports the orbit at a station: give "
+                                   "--station POS (m); --output POS:DOF is a point of frf "
+                                   "and modaltest")

@@ -24,10 +24,10 @@ def _run(args) -> list[Path]:
     from ..model import load_model
     from ..validate import run, write_validation
 
+    out = output_folder(args)
     speeds = (parse_speeds(args.speeds_rpm, "--speeds-rpm", minimum_count=1)
               if args.speeds_rpm else None)
     model = load_model(args.model)
-    out = output_folder(args)
     validation = run(model, speeds, quick=args.quick, jobs=args.jobs,
                      options=MultibodyOptions(shaft=args.shaft, turbo=args.turbo))
     command = (f"rotormbs validate {args.model} --out {args.out}"

@@ -17,14 +17,16 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from ..errors import AnalysisError
+from ..errors import AnalysisError, guard_numerics
 from ..model import RotorModel
 from .assembly import LinearSystem
 from .modal import (
+    UNSTABLE_LOG_DECREMENT,
     EigenSolver,
     ModalResult,
     StateSpace,
     _check_n_modes,
+    instability_text,
     modes_from_eigen,
     system_of,
 )
@@ -36,10 +38,6 @@ TRACKING_MARGIN = 4
 #: MAC between neighbouring speeds below which a tracked mode is taken to have become
 #: another mode: its branch is split there.
 MAC_THRESHOLD = 0.7
-
-#: Log decrement below which a mode counts as growing: undamped modes come out of the
-#: eigen-solver with log decrements of about +-1e-12.
-UNSTABLE_LOG_DECREMENT = -1e-6
 
 
 def mac_matrix(shapes_a: np.ndarray, shapes_b: np.ndarray) -> np.ndarray:
@@ -81,6 +79,9 @@ class CampbellResult:
         Excitation orders searched for critical speeds (1 = synchronous).
     mac_threshold
         MAC below which a track is split into a new branch (:data:`MAC_THRESHOLD`).
+    diverging_roots
+        Per speed, the real roots > 0 (1/s) of a rotor that diverges without oscillating
+        (empty arrays for a stable rotor).
     """
 
     speeds_rad_s: np.ndarray
@@ -89,6 +90,7 @@ class CampbellResult:
     mac: np.ndarray
     critical_speeds: tuple[CriticalSpeed, ...]
     orders: tuple[float, ...]
+    diverging_roots: tuple[np.ndarray, ...] = ()
     mac_threshold: float = MAC_THRESHOLD
 
     @property
@@ -109,6 +111,35 @@ class CampbellResult:
         :data:`UNSTABLE_LOG_DECREMENT`; an undamped mode's round-off does not count)."""
         return self.log_decrement < UNSTABLE_LOG_DECREMENT
 
+    def _diverging_at(self, i: int) -> np.ndarray:
+        return self.diverging_roots[i] if self.diverging_roots else np.zeros(0)
+
+    @property
+    def stable(self) -> np.ndarray:
+        """Per speed: True if no tracked mode grows and no real root is positive."""
+        return np.array([not self.unstable[i].any() and not len(self._diverging_at(i))
+                         for i in range(len(self.speeds_rad_s))], dtype=bool)
+
+    def instability(self) -> str:
+        """One line on the speeds at which the rotor is unstable and what grows at the
+        worst of them, or ``""`` when it is stable at every speed."""
+        bad = np.flatnonzero(~self.stable)
+        if not len(bad):
+            return ""
+        rpm = self.speeds_rad_s[bad] * 30.0 / np.pi
+
+        def worst(i):
+            growth = self.eigenvalues[i][self.unstable[i]].real
+            roots = self._diverging_at(i)
+            return max(np.max(growth, initial=0.0), np.max(roots, initial=0.0))
+
+        i = bad[int(np.argmax([worst(i) for i in bad]))]
+        where = (f"{rpm[0]:.6g} rpm" if len(bad) == 1 else
+                 f"{len(bad)} of {len(self.speeds_rad_s)} speeds, {rpm.min():.6g} to "
+                 f"{rpm.max():.6g} rpm")
+        what = instability_text(self.eigenvalues[i][self.unstable[i]], self._diverging_at(i))
+        return f"unstable at {where}; at {self.speeds_rad_s[i] * 30.0 / np.pi:.6g} rpm: {what}"
+
     @property
     def branch(self) -> np.ndarray:
         """(n_speeds, n_modes) branch number of each point of a track: 0 from the first
@@ -128,11 +159,16 @@ class CampbellResult:
         """JSON-ready dictionary (keys as documented in the README)."""
         return {
             "speeds_rad_s": self.speeds_rad_s.tolist(),
+            "stable": self.stable.tolist(),
+            "diverging_roots_1_s": [self._diverging_at(i).real.tolist()
+                                    for i in range(len(self.speeds_rad_s))],
             "modes": [
                 {
                     "damped_frequency_rad_s": self.damped_frequency_rad_s[:, k].tolist(),
                     "natural_frequency_rad_s": self.natural_frequency_rad_s[:, k].tolist(),
                     "log_decrement": self.log_decrement[:, k].tolist(),
+                    "real_part_1_s": self.eigenvalues[:, k].real.tolist(),
+                    "stable": (~self.unstable[:, k]).tolist(),
                     "whirl": [row[k] for row in self.whirl],
                     "mac": self.mac[:, k].tolist(),
                     "branch": self.branch[:, k].tolist(),
@@ -203,6 +239,7 @@ def _check_speeds(speeds_rad_s) -> np.ndarray:
     return speeds
 
 
+@guard_numerics("Campbell diagram")
 def campbell(
     model: RotorModel | LinearSystem,
     speeds_rad_s: Sequence[float],
@@ -252,6 +289,7 @@ def campbell(
     whirl = []
     eigenvalues[0] = first.eigenvalues[:n_tracks]
     whirl.append(first.whirl[:n_tracks])
+    diverging = [first.diverging_roots]
     previous = _subset(first, np.arange(n_tracks))
     for i, speed in enumerate(speeds[1:], start=1):
         current = modes_at(speed)
@@ -260,6 +298,7 @@ def campbell(
                 f"only {len(current.eigenvalues)} oscillating modes at "
                 f"{speed:g} rad/s, {n_tracks} tracked"
             )
+        diverging.append(current.diverging_roots)
         order, mac[i] = _track(previous, current, n_tracks)
         previous = _subset(current, order)
         eigenvalues[i] = previous.eigenvalues
@@ -268,6 +307,7 @@ def campbell(
     orders = tuple(float(o) for o in orders)
     crit = _critical_speeds(speeds, eigenvalues.imag, whirl, orders, mac >= mac_threshold)
     return CampbellResult(speeds, eigenvalues, whirl, mac, tuple(crit), orders,
+                          tuple(diverging),
                           mac_threshold=float(mac_threshold))
 
 

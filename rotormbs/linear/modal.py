@@ -16,12 +16,23 @@ import scipy.linalg as la
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from ..errors import AnalysisError
+from ..errors import AnalysisError, guard_numerics
 from ..model import RotorModel
 from .assembly import LinearSystem, assemble
 from .dofs import DOFS_PER_NODE, X, Y
 
 WHIRL_KINDS = ("forward", "backward", "mixed")
+
+#: Log decrement below which a mode counts as growing: undamped modes come out of the
+#: eigen-solver with log decrements of about +-1e-12.
+UNSTABLE_LOG_DECREMENT = -1e-6
+
+#: A root whose damped frequency is below this fraction of its real part's magnitude
+#: (damping ratio above 0.99995) is a non-oscillating motion, not a mode: at speed the
+#: gyroscopic coupling turns the real roots of filter poles or of a statically diverging
+#: rotor into pairs with a tiny imaginary part (measured: -9670 + 0.17j 1/s for an AMB
+#: filter at 3000 rpm).
+OVERDAMPED_RATIO = 1e-2
 
 
 @dataclass(frozen=True)
@@ -189,9 +200,9 @@ class ModalResult:
     nodes_z
         Axial node coordinates (m).
     real_roots
-        Non-oscillating, non-rigid eigenvalues (1/s): overdamped motions and filter poles;
-        a positive one means the rotor diverges statically (e.g. an AMB whose
-        proportional gain does not overcome its negative stiffness).
+        Real parts (1/s) of the non-oscillating, non-rigid eigenvalues: overdamped motions
+        and filter poles; a positive one means the rotor diverges (e.g. an AMB whose
+        proportional gain does not overcome its negative stiffness), at rest or at speed.
     """
 
     speed_rad_s: float
@@ -205,6 +216,17 @@ class ModalResult:
     def diverging_roots(self) -> np.ndarray:
         """Real eigenvalues > 0 (1/s): static divergence."""
         return self.real_roots[self.real_roots.real > 0]
+
+    @property
+    def stable_modes(self) -> np.ndarray:
+        """Per mode: True unless it grows (log decrement below
+        :data:`UNSTABLE_LOG_DECREMENT`; an undamped mode's round-off does not count)."""
+        return ~(self.log_decrement < UNSTABLE_LOG_DECREMENT)
+
+    @property
+    def stable(self) -> bool:
+        """No mode grows and no real root is positive."""
+        return bool(np.all(self.stable_modes)) and not len(self.diverging_roots)
 
     @property
     def natural_frequency_rad_s(self) -> np.ndarray:
@@ -226,23 +248,33 @@ class ModalResult:
         """Logarithmic decrement -2 pi Re(lambda) / Im(lambda) (negative: unstable)."""
         return -2.0 * np.pi * self.eigenvalues.real / self.eigenvalues.imag
 
+    def instability(self) -> str:
+        """One line on what grows at this speed, or ``""`` when the rotor is stable."""
+        return instability_text(self.eigenvalues[~self.stable_modes], self.diverging_roots)
+
     def to_dict(self) -> dict:
         """JSON-ready dictionary (keys as documented in the README)."""
         return {
             "speed_rad_s": float(self.speed_rad_s),
+            "stable": self.stable,
+            "diverging_roots_1_s": [float(r) for r in self.diverging_roots.real],
             "modes": [
                 {
                     "natural_frequency_rad_s": float(wn),
                     "damped_frequency_rad_s": float(wd),
                     "damping_ratio": float(zeta),
                     "log_decrement": float(delta),
+                    "real_part_1_s": float(value.real),
+                    "stable": bool(stable),
                     "whirl": whirl,
                 }
-                for wn, wd, zeta, delta, whirl in zip(
+                for wn, wd, zeta, delta, value, stable, whirl in zip(
                     self.natural_frequency_rad_s,
                     self.damped_frequency_rad_s,
                     self.damping_ratio,
                     self.log_decrement,
+                    self.eigenvalues,
+                    self.stable_modes,
                     self.whirl,
                     strict=True,
                 )
@@ -257,6 +289,23 @@ class ModalResult:
         from ..export import write_json
 
         write_json(path, self.to_dict())
+
+
+def instability_text(growing: np.ndarray, diverging: np.ndarray) -> str:
+    """What grows: ``growing`` oscillating eigenvalues and ``diverging`` real roots > 0
+    (1/s), in one phrase; ``""`` when both are empty."""
+    parts = []
+    if len(growing):
+        worst = growing[np.argmax(growing.real)]
+        parts.append(f"{len(growing)} growing mode(s) (largest growth rate Re(lambda) = "
+                     f"{worst.real:.4g} 1/s, at {worst.imag:.4g} rad/s)")
+    if len(diverging):
+        parts.append(f"{len(diverging)} real root(s) > 0 (largest {np.max(diverging.real):.4g}"
+                     " 1/s): it diverges without oscillating")
+    if not parts:
+        return ""
+    return (" and ".join(parts) + "; check the bearings (an AMB levitates only with "
+            "k_i*kp > |k_s|) and any cross-coupled stiffness")
 
 
 # ----------------------------------------------------------------------- whirl
@@ -342,10 +391,15 @@ def rigid_body_tolerance(values: np.ndarray) -> float:
 
 def oscillating_modes(values: np.ndarray, shapes: np.ndarray):
     """The oscillating, non-rigid roots (Im > 0) and their shapes, sorted by damped
-    frequency, and the real non-rigid roots; the one selection every analysis uses."""
+    frequency, and the real parts of the non-oscillating, non-rigid roots (real, or split
+    by the gyroscopic coupling by less than :data:`OVERDAMPED_RATIO` of their real part);
+    the one selection every analysis uses."""
     tolerance = rigid_body_tolerance(values)
-    keep = (values.imag > tolerance) & (np.abs(values) > tolerance)
-    real_roots = values[(np.abs(values.imag) <= tolerance) & (np.abs(values) > tolerance)].real
+    flexible = np.abs(values) > tolerance
+    non_oscillating = np.abs(values.imag) <= np.maximum(tolerance,
+                                                        OVERDAMPED_RATIO * np.abs(values.real))
+    keep = (values.imag > 0) & ~non_oscillating & flexible
+    real_roots = values[non_oscillating & flexible].real
     values, shapes = values[keep], shapes[:, keep]
     order = np.argsort(values.imag, kind="stable")
     return values[order], shapes[:, order], real_roots
@@ -388,6 +442,7 @@ def system_of(model_or_system) -> LinearSystem:
     )
 
 
+@guard_numerics("modal analysis")
 def modal(
     model: RotorModel | LinearSystem,
     speed_rad_s: float,
