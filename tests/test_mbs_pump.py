@@ -128,23 +128,20 @@ def test_pump_standstill_with_ffrf_bodies(pump, shaft, turbo, divisions):
         np.testing.assert_allclose(nearest[TURBO_ROCKING], linear[TURBO_ROCKING], rtol=2e-2)
 
 
-_FFRF_TURBO_GROWS = pytest.mark.xfail(
-    strict=True, reason="with an FFRF turbo the pump's orbit grows at 18,000 rpm (measured "
-    "+15 % after 0.1 s with a beam shaft, 150 times the linear orbit with an FFRF shaft; "
-    "without blades it diverged within 0.02 s); see docs/multibody.md")
-
-
 @pytest.mark.exudyn
 @pytest.mark.slow
 @pytest.mark.parametrize("shaft, turbo", [
-    ("beam", "beam"), ("ffrf", "beam"), pytest.param("beam", "ffrf", marks=_FFRF_TURBO_GROWS),
-    pytest.param("ffrf", "ffrf", marks=_FFRF_TURBO_GROWS)])
+    ("beam", "beam"), ("ffrf", "beam"), ("beam", "ffrf"), ("ffrf", "ffrf")])
 def test_pump_unbalance_orbit_at_speed_with_every_formulation(pump, shaft, turbo):
     """The pump with its G 2.5 unbalance spinning at a constant 18,000 rpm from t = 0 (the
     blades started stretched), every combination of shaft and turbo formulation (FFRF on
-    12 cells around): after 0.1 s (six decay times of the AMB modes) the orbit at the turbo
-    flange has the linear steady unbalance response's semi-axes within 2 % (measured with
-    the default FFRF mesh: beam/beam 0.12 %, FFRF shaft 1.25 %)."""
+    12 cells around), the run-ups' integrator settings in 80 us steps (0.15 rad per step):
+    after 0.1 s (six decay times of the AMB modes) the orbit at the turbo flange has the
+    linear steady unbalance response's semi-axes within 2 % (measured, x and y: beam/beam
+    +0.03 / +0.47 %, beam shaft and FFRF turbo -0.60 / +0.04 %, FFRF shaft and turbo
+    -0.01 / +1.54 %). With a spectral radius of
+    0.9 in the same steps the FFRF turbo grew (+15 % with a beam shaft, 150 times with an
+    FFRF shaft): the step limit of :mod:`rotormbs.mbs.settings`."""
     from rotormbs.mbs.options import MultibodyOptions
     from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
 
@@ -226,3 +223,45 @@ def test_bending_and_blade_row_modes_at_rated_speed_match_linear(pump):
     checks, _ = high_mode_checks(pump, speed, 2 * math.pi * 106.0, 3 * speed)
     assert len(checks) == 9
     assert all(c.passed for c in checks), [c for c in checks if not c.passed]
+
+
+def _bladeless_orbit(pump, rotation_per_step, spectral_radius, turbo="beam"):
+    """Largest orbit (m) at the turbo flange of the pump without blade rows, spinning at a
+    constant 36,000 rpm from t = 0 for 0.02 s, over the first half and over the last
+    quarter, and its linear steady orbit."""
+    import dataclasses
+
+    from rotormbs.mbs.options import MultibodyOptions
+    from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
+
+    model = dataclasses.replace(pump, blade_rows=())
+    speed, station = rotormbs.rpm_to_rad_s(36000.0), 0.41
+    profile = SpeedProfile(kind="ramp", final_speed=speed, start_speed=speed, ramp_time=1e-9)
+    result = simulate_runup(
+        model, profile, 0.02, IntegratorSettings(step=rotation_per_step / speed,
+                                                 spectral_radius=spectral_radius),
+        stations=(station,), progress=False,
+        options=MultibodyOptions(turbo=turbo, ffrf_circumferential_divisions=12))
+    k = int(np.argmin(np.abs(result.stations - station)))
+    linear = rotormbs.unbalance_response(model, [speed], station).major_semi_axis[0]
+    radius = result.orbit_radius[:, k]
+    return (float(radius[result.time <= 0.01].max()), float(radius[result.time >= 0.015].max()),
+            float(linear))
+
+
+@pytest.mark.exudyn
+def test_runup_spectral_radius_is_stable_at_twice_the_default_rotation_per_step(pump):
+    """Why the run-ups integrate with a spectral radius of 0.5 (:mod:`rotormbs.mbs.settings`):
+    at 0.30 rad per step (its stated limit, about twice the default step's 0.157 rad) the
+    start-up transient of the pump's orbit (10 times the linear steady orbit of 1.06e-6 m
+    in the first 10 ms) decays (measured over the last 5 ms: 4.7e-6 m), while with 0.9 it
+    diverges at 0.19 rad per step (measured 2e-2 m). Beam shaft and turbo, no blade rows,
+    36,000 rpm; the FFRF turbo's measurements are in the slow test above."""
+    from rotormbs.mbs.settings import RUNUP_SPECTRAL_RADIUS, largest_rotation_per_step
+
+    limit = largest_rotation_per_step(RUNUP_SPECTRAL_RADIUS)
+    assert limit == pytest.approx(0.30)
+    early, late, linear = _bladeless_orbit(pump, limit, RUNUP_SPECTRAL_RADIUS)
+    assert late < min(early, 10.0 * linear)
+    _, unstable, _ = _bladeless_orbit(pump, 0.19, 0.9)
+    assert unstable > 1e3 * linear

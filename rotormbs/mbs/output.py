@@ -16,8 +16,9 @@ __all__ = ["REPLAY_SCRIPT", "default_step", "run_to_folder", "runup_arrays", "wr
 
 
 def default_step(profile) -> float:
-    """Default time step (s) of a run-up: 1/40 of a revolution at the top speed, at most
-    1 ms."""
+    """Default time step (s) of a run-up: 1/40 of a revolution at the top speed (0.157 rad,
+    half the stability limit of the run-ups' generalised-alpha settings,
+    :mod:`rotormbs.mbs.settings`), at most 1 ms."""
     return min(1e-3, 1.0 / (40.0 * max(profile.top_speed / (2 * math.pi), 1.0)))
 
 
@@ -41,15 +42,16 @@ def run_to_folder(model, model_path: str, profile, duration: float, out_dir, *,
     from ..linear.response import unbalance_response
     from ..plot_runup import write_animation
     from .runup import simulate_runup
-    from .settings import IntegratorSettings
+    from .settings import IntegratorSettings, check_rotation_per_step
 
+    settings = IntegratorSettings(step=step or default_step(profile))
+    check_rotation_per_step(profile.top_speed, settings.step, settings.spectral_radius)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     handle, partial = tempfile.mkstemp(prefix=".solution.", suffix=".sol", dir=out)
     os.close(handle)
     try:
-        result = simulate_runup(model, profile, duration,
-                                IntegratorSettings(step=step or default_step(profile)),
+        result = simulate_runup(model, profile, duration, settings,
                                 stations=stations, options=options, progress=progress,
                                 solution_file=partial, node_sensors=True)
         solution = out / "solution.sol"

@@ -23,7 +23,12 @@ from ..model import RotorModel
 from ..profiles import SpeedProfile
 from .drive import follow_profile
 from .options import MultibodyOptions
-from .settings import IntegratorSettings, newton_defaults, simulation_settings
+from .settings import (
+    IDENTIFICATION_SPECTRAL_RADIUS,
+    IntegratorSettings,
+    newton_defaults,
+    simulation_settings,
+)
 from .system import MultibodyRotor, build_multibody
 
 __all__ = ["LateralPulse", "RunupResult", "kicked_transient", "simulate_runup"]
@@ -282,10 +287,13 @@ def kicked_transient(model: RotorModel, speed: float, pulse: LateralPulse, durat
                      progress: bool = False) -> RunupResult:
     """Free response of ``model`` spinning at a constant ``speed`` (rad/s) from t = 0 to a
     force pulse, for ``duration`` s in steps of ``step`` s; the pulse's station and the
-    model's stations are recorded."""
+    model's stations are recorded. Generalised-alpha with the least numerical damping
+    (:data:`~rotormbs.mbs.settings.IDENTIFICATION_SPECTRAL_RADIUS`): the transient's modal
+    damping is what it is for."""
     profile = SpeedProfile(kind="ramp", final_speed=speed, start_speed=speed, ramp_time=1e-9)
-    return simulate_runup(model, profile, duration, IntegratorSettings(step=step),
-                          progress=progress, pulse=pulse, options=options)
+    settings = IntegratorSettings(step=step, spectral_radius=IDENTIFICATION_SPECTRAL_RADIUS)
+    return simulate_runup(model, profile, duration, settings, progress=progress, pulse=pulse,
+                          options=options)
 
 
 def _collect(rotor: MultibodyRotor, profile, step, wall, complete, message) -> RunupResult:

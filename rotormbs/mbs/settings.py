@@ -7,10 +7,48 @@ the verification cases) gets its ``exudyn.SimulationSettings`` from
 are written in one place.
 
 Why the defaults (Exudyn 1.13.6, measured; DESIGN.md field notes): generalised-alpha with
-spectral radius 0.9; Newton's relative tolerance 1e-6 and absolute tolerance 1e-4 (the
-library default 1e-8 makes stiff beam rotors halve their steps endlessly, and a start
-from rest wants the absolute tolerance); the sparse linear solver (about 20 % faster than
-the dense one on the Friswell beam rotor, 200 coordinates).
+spectral radius 0.5 for run-ups and 0.9 for the identification transients of the
+validation (:data:`RUNUP_SPECTRAL_RADIUS`, :data:`IDENTIFICATION_SPECTRAL_RADIUS`, and
+:func:`largest_rotation_per_step` for the step limit each one sets); Newton's relative
+tolerance 1e-6 and absolute tolerance 1e-4 (the library default 1e-8 makes stiff beam
+rotors halve their steps endlessly, and a start from rest wants the absolute tolerance);
+the sparse linear solver (about 20 % faster than the dense one on the Friswell beam rotor,
+200 coordinates).
+
+The spectral radius and the rotation per step
+---------------------------------------------
+A spinning flexible rotor integrated with generalised-alpha has a stability limit in the
+rotation per step Omega h that the spectral radius rho_inf sets: the modes that the step
+does not resolve (axial, torsional and joint modes of 10-40 kHz, the FFRF bodies'
+elastic modes) are left almost undamped at rho_inf = 0.9, and above some Omega h the spin
+feeds them. Measured on the pump (``models/mstmp.toml`` without blade rows, every
+combination of shaft and turbo formulation, 0.02 s at constant speed from t = 0, orbit
+against the linear steady orbit of about 1e-6 m at the turbo flange):
+
+======== ===================================== =========================================
+rho_inf  stable at Omega h (rad)               diverged (orbit of mm to m) at Omega h
+======== ===================================== =========================================
+0.9      0.10 (FFRF turbo, 12,000 rpm, 80 us),  0.15 (FFRF turbo, 18,000 rpm, 80 us),
+         0.11 (FFRF turbo, 18,000 rpm, 60 us)   0.19 (beam shaft and turbo, 36,000 rpm,
+                                                50 us), 0.23 (every FFRF combination)
+0.5      0.30 (every combination, 36,000 rpm,   0.45 (FFRF shaft: 0.4 mm),
+         80 us)                                  0.60 (beam shaft and turbo; FFRF turbo)
+======== ===================================== =========================================
+
+So the run-ups use rho_inf = 0.5, whose limit (0.30) is twice the default step's rotation
+(1/40 revolution, 0.157 rad): with rho_inf = 0.9 the default step was at the limit, and
+an FFRF turbo diverged at 18,000 rpm in 80 us steps (it had been taken for a flaw of the
+FFRF turbo). The cost in accuracy is small where the step resolves the motion: the
+Friswell run-up's peak orbit (0 to 4000 rpm in 3 s, 375 us steps) was 2.8817e-5 m with
+0.9 and 2.8791e-5 m with 0.5, against 2.8838e-5 m with 0.9, half the step and Newton's
+tolerance 1e-10 (-0.07 % and -0.16 %); the pump's orbit at 18,000 rpm after 0.1 s in
+80 us steps moved from 0.12 % to 0.47 % off the linear steady orbit (beam shaft and
+turbo). The validation's kicked transients identify modal damping ratios, which
+numerical damping would bias, so they keep 0.9, with steps of at most 1/40 of the period
+of the highest identified mode and of a revolution. Where the spin sets that step
+(1/40 revolution, 0.157 rad) it is beyond the pump's limit for 0.9: the committed reports
+(beam bodies) settle and regenerate, but a validation with an FFRF turbo at such speeds
+is not safe until that rule takes the limit too (it would change the committed reports).
 """
 
 from __future__ import annotations
@@ -20,7 +58,34 @@ from dataclasses import dataclass
 from ..errors import AnalysisError
 from ..model import RotorModel
 
-__all__ = ["IntegratorSettings", "newton_defaults", "simulation_settings"]
+__all__ = ["IDENTIFICATION_SPECTRAL_RADIUS", "RUNUP_SPECTRAL_RADIUS", "IntegratorSettings",
+           "check_rotation_per_step", "largest_rotation_per_step", "newton_defaults",
+           "simulation_settings"]
+
+#: Generalised-alpha spectral radius of run-ups (module docstring: the step limit it sets).
+RUNUP_SPECTRAL_RADIUS = 0.5
+#: Spectral radius of the validation's identification transients (least numerical damping).
+IDENTIFICATION_SPECTRAL_RADIUS = 0.9
+
+
+def largest_rotation_per_step(spectral_radius: float) -> float:
+    """Largest rotation per step Omega h (rad) measured stable with ``spectral_radius``
+    on every formulation of the pump (module docstring): 0.30 for rho_inf <= 0.5, else
+    0.11 (measured at 0.9; between 0.5 and 0.9 the smaller value is kept, as 0.7 already
+    let an FFRF turbo grow at 0.23)."""
+    return 0.30 if spectral_radius <= 0.5 else 0.11
+
+
+def check_rotation_per_step(top_speed: float, step: float, spectral_radius: float) -> None:
+    """Refuse a step whose rotation at ``top_speed`` (rad/s) exceeds
+    :func:`largest_rotation_per_step`, naming the step that would do."""
+    limit = largest_rotation_per_step(spectral_radius)
+    if top_speed * step > limit * (1.0 + 1e-9):
+        raise AnalysisError(
+            f"step {step:g} s turns the rotor by {top_speed * step:.3g} rad per step at "
+            f"{top_speed * 30.0 / 3.141592653589793:.6g} rpm; generalised-alpha with spectral "
+            f"radius {spectral_radius:g} is stable up to {limit:g} rad per step: use a step of "
+            f"at most {limit / top_speed:.3g} s")
 
 
 @dataclass(frozen=True)
@@ -35,7 +100,8 @@ class IntegratorSettings:
     step
         Fixed time step (s).
     spectral_radius
-        Generalised-alpha spectral radius at infinite frequency (1: no numerical damping).
+        Generalised-alpha spectral radius at infinite frequency (1: no numerical damping);
+        default :data:`RUNUP_SPECTRAL_RADIUS`.
     relative_tolerance, absolute_tolerance
         Newton's tolerances.
     modified_newton
@@ -45,7 +111,7 @@ class IntegratorSettings:
     """
 
     step: float
-    spectral_radius: float = 0.9
+    spectral_radius: float = RUNUP_SPECTRAL_RADIUS
     relative_tolerance: float | None = None
     absolute_tolerance: float = 1e-4
     modified_newton: bool | None = None
@@ -76,7 +142,7 @@ def simulation_settings(
     end_time: float,
     step: float,
     *,
-    spectral_radius: float = 0.9,
+    spectral_radius: float = RUNUP_SPECTRAL_RADIUS,
     relative_tolerance: float = 1e-6,
     absolute_tolerance: float = 1e-4,
     modified_newton: bool = True,

@@ -106,9 +106,13 @@ def runup_peak_check(model: RotorModel, sweep_rate: float = 1e-3, tolerance: flo
     speed only for light damping: for a single mode of damping ratio zeta the orbit peaks
     at w_c / sqrt(1 - 2 zeta^2) (7 % above it for zeta = 0.25, as on a PD-controlled
     magnetic bearing). Both speeds are returned with the data (and printed in the report).
+    Like the kicked transients, the run-ups take the least numerical damping (spectral
+    radius 0.9); their step of 1/60 revolution at the top speed (0.105 rad) is within its
+    limit (:func:`rotormbs.mbs.settings.largest_rotation_per_step`).
     """
     from ..linear.campbell import campbell
     from ..mbs.runup import IntegratorSettings, simulate_runup
+    from ..mbs.settings import IDENTIFICATION_SPECTRAL_RADIUS as identification
 
     if not model.unbalances:
         return [], None
@@ -130,7 +134,8 @@ def runup_peak_check(model: RotorModel, sweep_rate: float = 1e-3, tolerance: flo
         profile = SpeedProfile(kind="ramp", start_speed=start, final_speed=stop,
                                ramp_time=duration)
         result = simulate_runup(model, profile, duration,
-                                IntegratorSettings(step=2 * math.pi / stop / 60),
+                                IntegratorSettings(step=2 * math.pi / stop / 60,
+                                                   spectral_radius=identification),
                                 progress=progress, stations=(station,), options=options)
         _require_complete(result, f"run-up at sweep rate {rate:.1e}")
         k = int(np.argmin(np.abs(result.stations - station)))
