@@ -10,6 +10,14 @@ from collections.abc import Callable
 from pathlib import Path
 
 
+def ordinary_permissions(path) -> None:
+    """Give a file made by ``tempfile.mkstemp`` (mode 0600) the mode of an ordinary file,
+    0666 less the umask, as every result file has."""
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(path, 0o666 & ~umask)
+
+
 def write_atomic(path, write: Callable[[Path], None]) -> Path:
     """Call ``write(temporary_path)`` and rename the result to ``path``."""
     path = Path(path)
@@ -17,9 +25,7 @@ def write_atomic(path, write: Callable[[Path], None]) -> Path:
     handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=path.suffix,
                                          dir=path.parent)
     os.close(handle)
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(temporary, 0o666 & ~umask)  # mkstemp makes 0600; results are ordinary files
+    ordinary_permissions(temporary)
     try:
         write(Path(temporary))
         os.replace(temporary, path)

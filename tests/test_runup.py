@@ -103,7 +103,7 @@ def test_interrupted_run_leaves_complete_files(tmp_path):
     out = tmp_path / "run"
     process = subprocess.Popen(
         [sys.executable, "-m", "rotormbs", "runup", str(MODELS / "jeffcott.toml"),
-         "--to-rpm", "3000", "--duration", "200", "--quiet", "--out", str(out)],
+         "--to-rpm", "3000", "--duration", "200", "--force", "--quiet", "--out", str(out)],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.time() + 60
     while not (out / ".").exists() or not list(out.glob(".solution.*")):
@@ -120,6 +120,8 @@ def test_interrupted_run_leaves_complete_files(tmp_path):
     assert summary["complete"] is False and 0 < summary["end_time_s"] < 200
     assert np.load(out / "runup.npz")["time_s"][-1] == pytest.approx(summary["end_time_s"])
     assert (out / "solution.sol").exists() and not list(out.glob(".*"))
+    # Ctrl-C asks to stop: the slow animation and ParaView series are left out
+    assert not (out / "animation.gif").exists() and not (out / "runup.pvd").exists()
 
 
 def coarse_ffrf(model):

@@ -8,23 +8,40 @@ from pathlib import Path
 
 from ..errors import AnalysisError
 from ..mbs.options import BODY_FORMULATIONS, DRIVES
+from ..runup_plan import MAX_STEPS
 from ..units import rpm_to_rad_s
-from .arguments import output_folder, parse_positive, parse_shaft_position
+from .arguments import (
+    check_speeds_rpm,
+    output_folder,
+    parse_positive,
+    parse_shaft_position,
+    warn,
+)
 
 
 def _table(path: str) -> list[tuple[float, float]]:
     """Two columns, time (s) and speed (rpm), comma or blank separated; '#' comments."""
+    import io
+
     import numpy as np
 
+    from ..errors import ModelError
+    from ..model.reader import read_text_file
+
     try:
-        data = np.loadtxt(path, delimiter=None if "," not in Path(path).read_text() else ",",
+        text = read_text_file(path, "speed table")
+    except ModelError as err:
+        raise AnalysisError(f"--table {err}") from None
+    try:
+        data = np.loadtxt(io.StringIO(text), delimiter="," if "," in text else None,
                           comments="#", ndmin=2)
-    except (OSError, ValueError) as err:
+    except ValueError as err:
         raise AnalysisError(f"--table {path}: expected two columns time_s, speed_rpm ({err})"
                             ) from None
     if data.shape[1] != 2:
         raise AnalysisError(f"--table {path}: expected two columns time_s, speed_rpm, got "
                             f"{data.shape[1]}")
+    check_speeds_rpm(data[:, 1], f"--table {path}")
     return [(float(t), float(rpm_to_rad_s(w))) for t, w in data]
 
 
@@ -34,33 +51,62 @@ def _profile(args, duration: float):
     if args.profile == "table":
         if not args.table:
             raise AnalysisError("--table: a table profile needs --table FILE (time_s, speed_rpm)")
+        if args.to_rpm is not None or args.ramp_time is not None:
+            flag = "--to-rpm" if args.to_rpm is not None else "--ramp-time"
+            raise AnalysisError(f"{flag}: the table profile takes its speeds and times from "
+                                "--table FILE; leave it out")
         return profile_from_cli("table", 0.0, 1.0, _table(args.table))
+    if args.table:
+        raise AnalysisError(f"--table: only --profile table reads a table, got --profile "
+                            f"{args.profile}")
     if args.to_rpm is None:
         raise AnalysisError(f"--to-rpm: the {args.profile} profile needs a final speed")
     ramp = parse_positive(args.ramp_time, "--ramp-time") if args.ramp_time else duration
-    top_speed = rpm_to_rad_s(parse_positive(args.to_rpm, "--to-rpm"))
-    return profile_from_cli(args.profile, top_speed, ramp)
+    to_rpm = parse_positive(args.to_rpm, "--to-rpm")
+    check_speeds_rpm([to_rpm], "--to-rpm")
+    return profile_from_cli(args.profile, rpm_to_rad_s(to_rpm), ramp)
+
+
+def _warn_implausible_orbit(result, model, command: str) -> None:
+    """Orbits larger than the shaft's radius are not a rotor's motion but a failed run."""
+    import numpy as np
+
+    radius = max(s.outer_diameter for s in model.shaft) / 2
+    if result.orbit_radius.size and np.nanmax(result.orbit_radius) > radius:
+        warn(command, f"the largest orbit, {np.nanmax(result.orbit_radius):.3g} m, exceeds the "
+                      f"shaft's radius {radius:g} m: the run is not physical; try a shorter "
+                      "--step")
 
 
 def _run(args) -> list[Path]:
+    from ..mbs.output import default_step
     from ..model import load_model
+    from ..runup_plan import plan_runup, profile_shortfall
 
+    out = output_folder(args)
     duration = parse_positive(args.duration, "--duration")
     profile = _profile(args, duration)
     step = parse_positive(args.step, "--step") if args.step else None
-    stations = tuple(parse_shaft_position(s, "--station") for s in args.station)
     model = load_model(args.model)
-    out = output_folder(args)
+    stations = tuple(parse_shaft_position(s, "--station", model) for s in args.station)
+    plan = plan_runup(model, profile, duration, step, default_step(profile), force=args.force)
+    warn(args.command, profile_shortfall(profile, duration, "--to-rpm"))
+    if not args.quiet:
+        import sys
+
+        print(f"rotormbs runup: {plan.summary()}", file=sys.stderr, flush=True)
 
     from ..mbs.options import MultibodyOptions
     from ..mbs.output import run_to_folder
 
     result, written = run_to_folder(
-        model, args.model, profile, duration, out, step=step, stations=stations,
+        model, args.model, profile, duration, out, step=plan.step, stations=stations,
         options=MultibodyOptions(shaft=args.shaft, turbo=args.turbo, drive=args.drive),
         progress=not args.quiet)
+    _warn_implausible_orbit(result, model, args.command)
     if not result.complete:
-        raise _Incomplete(result.message, written)
+        hint = plan.newton_hint() if result.message.startswith("solver") else ""
+        raise _Incomplete(result.message + (f"; {hint}" if hint else ""), written)
     return written
 
 
@@ -83,7 +129,9 @@ def register(command) -> None:
                      help="duration of the ramp (s); default: the whole duration")
     sub.add_argument("--table", default=None, help="time_s, speed_rpm table for --profile table")
     sub.add_argument("--step", default=None,
-                     help="time step (s); default 1/40 of a revolution at top speed, <= 1 ms")
+                     help="time step (s); default 1/40 of a revolution at top speed, <= 1 ms, "
+                          "shortened to 10 steps per period of the highest retained mode; "
+                          "a longer step is refused (rotormbs.runup_plan states the rule)")
     sub.add_argument("--station", action="append", default=[],
                      help="extra shaft position (m) to record; repeatable")
     sub.add_argument("--drive", choices=DRIVES, default="speed",
@@ -96,3 +144,6 @@ def register(command) -> None:
                      help="turbo formulation, as for --shaft (beam); blade rows are always "
                           "geometrically exact beams")
     sub.add_argument("--quiet", action="store_true", help="no progress line")
+    sub.add_argument("--force", action="store_true",
+                     help=f"run even above {MAX_STEPS:,} steps (the step count is printed "
+                          "before the run)")

@@ -39,6 +39,7 @@ def run_to_folder(model, model_path: str, profile, duration: float, out_dir, *,
     import tempfile
     from pathlib import Path
 
+    from ..export import ordinary_permissions
     from ..linear.response import unbalance_response
     from ..plot_runup import write_animation
     from .runup import simulate_runup
@@ -50,6 +51,7 @@ def run_to_folder(model, model_path: str, profile, duration: float, out_dir, *,
     out.mkdir(parents=True, exist_ok=True)
     handle, partial = tempfile.mkstemp(prefix=".solution.", suffix=".sol", dir=out)
     os.close(handle)
+    ordinary_permissions(partial)
     try:
         result = simulate_runup(model, profile, duration, settings,
                                 stations=stations, options=options, progress=progress,
@@ -58,6 +60,8 @@ def run_to_folder(model, model_path: str, profile, duration: float, out_dir, *,
         os.replace(partial, solution)
     finally:
         Path(partial).unlink(missing_ok=True)
+    interrupted = result.message == "interrupted by the user"
+    _stage(progress, "writing runup.npz, runup.csv, runup.json, the plots and replay.py")
     linear = None
     if model.unbalances and len(result.speed):
         speeds = np.linspace(max(float(result.speed.min()), 1.0), float(result.speed.max()),
@@ -66,15 +70,31 @@ def run_to_folder(model, model_path: str, profile, duration: float, out_dir, *,
                              .major_semi_axis) for z in result.stations}
     written = write_runup(result, out, model_path, str(solution), linear=linear)
     written.append(solution)
+    if interrupted:
+        # Ctrl-C asks to stop: the animation and the ParaView series (most of the writing
+        # time) are left out; `rotormbs export` makes the series from runup.npz later.
+        _stage(progress, "interrupted: animation.gif and the ParaView series left out")
+        return result, written
     if len(result.time) > 1:
+        _stage(progress, "writing animation.gif")
         written.append(out / "animation.gif")
         write_animation(result, written[-1])
     if vtk and len(result.time):
+        _stage(progress, "writing the ParaView series runup.pvd")
         from ..export_vtk import runup_series
 
         series = runup_series(runup_arrays(result, model_path), model, out)
         written += [out / "vtk", series[-1]]
     return result, written
+
+
+def _stage(enabled: bool, text: str) -> None:
+    """One line on stderr for each writing stage, so that the time after the run's last
+    progress line is accounted for."""
+    import sys
+
+    if enabled:
+        print(f"rotormbs runup: {text}", file=sys.stderr, flush=True)
 
 
 REPLAY_SCRIPT = '''"""Replay this run-up in Exudyn's SolutionViewer (needs a display with OpenGL).
@@ -95,7 +115,9 @@ from rotormbs.mbs.options import MultibodyOptions
 from rotormbs.mbs.system import build_multibody
 
 HERE = Path(__file__).resolve().parent
-model = rotormbs.load_model({model_path!r})
+# the model file relative to this folder, so that both can move together; else where it was
+MODEL = HERE / {model_relative!r}
+model = rotormbs.load_model(MODEL if MODEL.exists() else {model_path!r})
 rotor = build_multibody(model, stations={stations!r},
                         options=MultibodyOptions(shaft={shaft!r}, turbo={turbo!r}))
 rotor.mbs.Assemble()
@@ -167,8 +189,15 @@ def write_runup(result: RunupResult, out_dir, model_path: str = "",
         written.append(out / "waterfall.png")
         plot_waterfall(result, main_station, written[-1])
     if solution_file is not None and Path(solution_file).exists():
+        import os
+
+        model_file = Path(model_path).resolve()
+        try:
+            relative = os.path.relpath(model_file, out.resolve())
+        except ValueError:  # another drive (Windows): only the absolute path is left
+            relative = str(model_file)
         written.append(write_text(out / "replay.py", REPLAY_SCRIPT.format(
-            model_path=str(Path(model_path).resolve()),
+            model_path=str(model_file), model_relative=Path(relative).as_posix(),
             stations=tuple(float(z) for z in result.stations),
             solution=Path(solution_file).name, shaft=result.shaft, turbo=result.turbo or "beam")))
     return written
