@@ -138,10 +138,10 @@ def test_pump_unbalance_orbit_at_speed_with_every_formulation(pump, shaft, turbo
     12 cells around), the run-ups' integrator settings in 80 us steps (0.15 rad per step):
     after 0.1 s (six decay times of the AMB modes) the orbit at the turbo flange has the
     linear steady unbalance response's semi-axes within 2 % (measured, x and y: beam/beam
-    +0.03 / +0.47 %, beam shaft and FFRF turbo -0.60 / +0.04 %, FFRF shaft and turbo
-    -0.01 / +1.54 %). With a spectral radius of
-    0.9 in the same steps the FFRF turbo grew (+15 % with a beam shaft, 150 times with an
-    FFRF shaft): the step limit of :mod:`rotormbs.mbs.settings`."""
+    +0.03 / +0.47 %, FFRF shaft and beam turbo +0.56 / +1.01 %, beam shaft and FFRF turbo
+    -0.60 / +0.04 %, FFRF shaft and turbo -0.01 / +1.54 %). With a spectral radius of 0.9
+    in the same steps the FFRF turbo grew (+15 % with a beam shaft, 150 times with an FFRF
+    shaft): the step limit of :mod:`rotormbs.mbs.settings`."""
     from rotormbs.mbs.options import MultibodyOptions
     from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
 
