@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import warnings
 from importlib import import_module
 
 from .errors import AnalysisError, ModelError
@@ -80,7 +81,12 @@ def main(argv=None) -> int:
     parser = build_parser()
     args = parser.parse_args(join_negative_values(sys.argv[1:] if argv is None else argv))
     try:
-        written = args.handler(args)
+        with warnings.catch_warnings():
+            # numpy's floating-point warnings on extreme input would add lines to the one
+            # that reports it; the analyses check their numbers themselves
+            warnings.filterwarnings("ignore", r"(overflow|underflow|invalid value|divide by "
+                                    r"zero) encountered", RuntimeWarning)
+            written = args.handler(args)
     except (ModelError, AnalysisError) as err:
         partial = getattr(err, "written", None)
         for path in partial or ():

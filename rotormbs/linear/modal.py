@@ -91,6 +91,8 @@ class StateSpace:
     def _prepare_dense(self) -> None:
         system = self.system
         mass = system.mass.toarray()
+        if not np.all(np.isfinite(mass)):
+            raise FloatingPointError("the mass matrix has entries that are not finite")
         try:
             factor = la.cho_factor(mass, check_finite=False)
         except la.LinAlgError:
@@ -130,6 +132,9 @@ class StateSpace:
             a[n:2 * n, 2 * n:] = self._mp
             a[2 * n + np.arange(m), filters.dofs] = 1.0 / filters.time_constant
             a[2 * n + np.arange(m), 2 * n + np.arange(m)] = -1.0 / filters.time_constant
+        if not np.all(np.isfinite(a)):
+            # LAPACK given an inf or a NaN prints to the terminal; stop here instead
+            raise FloatingPointError("the state matrix has entries that are not finite")
         return a
 
     # ----------------------------------------------------------------- sparse

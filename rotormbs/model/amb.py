@@ -71,7 +71,7 @@ class MagneticBearingLaw:
         try:
             stiffness, gain = self.position_stiffness, self.current_gain
         except (OverflowError, ZeroDivisionError):
-            stiffness = gain = math.inf
+            stiffness, gain = -math.inf, math.inf
         if not (math.isfinite(stiffness) and math.isfinite(gain) and gain > 0.0):
             raise ModelError(
                 f"gap {self.gap:g} m: the magnet's position stiffness k_s (gap**3) and current "
