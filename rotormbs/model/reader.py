@@ -49,7 +49,7 @@ def _array_of_tables(document: Mapping, key: str) -> list:
 
 
 def _material(materials: Mapping[str, Material], name) -> Material:
-    if name not in materials:
+    if not isinstance(name, str) or name not in materials:
         known = ", ".join(sorted(materials)) or "none defined"
         raise ModelError(f"material: unknown material {name!r}; known: {known}")
     return materials[name]
