@@ -8,12 +8,12 @@ naming the file, the item and the field. The rotor loader leaves the table alone
 
 from __future__ import annotations
 
-import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import ModelError
+from .reader import read_toml
 from .validators import _check_keys, _number, _positive, _where
 
 MACHINE_TYPES = ("compressor", "turbine")
@@ -134,11 +134,4 @@ def stability_from_dict(document: Mapping, source: str = "<model>") -> Stability
 
 def load_stability(path) -> StabilityInputs | None:
     """The ``[stability]`` table of a model file (TOML), or ``None`` if it has none."""
-    path = Path(path)
-    try:
-        document = tomllib.loads(path.read_text(encoding="utf-8"))
-    except OSError as err:
-        raise ModelError(f"{path}: cannot read model file ({err.strerror})") from None
-    except tomllib.TOMLDecodeError as err:
-        raise ModelError(f"{path}: not valid TOML: {err}") from None
-    return stability_from_dict(document, source=str(path))
+    return stability_from_dict(read_toml(path), source=str(Path(path)))
