@@ -8,14 +8,13 @@ two rules before the run:
 
 - the **rotation** per step at the top speed, :math:`\Omega h`, at most
   :func:`rotormbs.mbs.settings.largest_rotation_per_step` for the run-ups' spectral radius
-  (0.30 rad for :math:`
-ho_\infty = 0.5`, measured on every formulation of the pump;
+  (0.30 rad for :math:`\rho_\infty = 0.5`, measured on every formulation of the pump;
   the measurements are in that module's docstring);
 - the **highest retained frequency**: the highest natural frequency (at rest) of the
   linear model's modes up to :data:`EXCITED_ORDER` times the top speed (at least the
   lowest mode), the modes a run-up passes or approaches; at least :data:`STEPS_PER_PERIOD`
   steps per period. The ten-step rule comes from the period error of the trapezoidal
-  member of the generalised-alpha family, :math:`\Delta T / T pprox (\omega h)^2 / 12`
+  member of the generalised-alpha family, :math:`\Delta T / T \approx (\omega h)^2 / 12`
   (Chung & Hulbert, "A time integration algorithm for structural dynamics with improved
   numerical dissipation: the generalized-alpha method", J. Appl. Mech. 60, 1993): 10 steps
   per period (:math:`\omega h = 2\pi/10`) keep it below 3.3 %.
