@@ -1,4 +1,5 @@
-"""Plots of run-up results: amplitude vs speed, waterfall, headless animation.
+"""Plots of run-up results: amplitude vs speed, waterfall, order tracking (the animation is
+:mod:`rotormbs.plot_animation`).
 
 Reads :class:`~rotormbs.mbs.runup.RunupResult` objects; computes only what a plot needs
 (envelopes, short-time spectra). Units on every axis.
@@ -8,7 +9,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from .export import write_atomic
 from .plot import ORDER_LINE_STYLES, _figure, save_figure
 from .units import rad_s_to_rpm
 
@@ -123,37 +123,3 @@ def plot_waterfall(result, station_index: int = 0, path=None, title: str = "",
     if path is not None:
         save_figure(figure, path)
     return figure
-
-
-def write_animation(result, path, frames: int = 60, magnification: float | None = None):
-    """Headless GIF of the deflected shaft centre line (x and y vs z, magnified)."""
-    from matplotlib.animation import FuncAnimation, PillowWriter
-
-    if result.node_x.size == 0:
-        raise ValueError("the run recorded no node displacements (node_sensors=False)")
-    n_times = result.node_x.shape[0]
-    picks = np.linspace(0, n_times - 1, min(frames, n_times)).astype(int)
-    peak = float(np.max(np.abs(np.concatenate([result.node_x, result.node_y])))) or 1.0
-    length = float(result.node_z[-1] - result.node_z[0]) or 1.0
-    scale = magnification or 0.1 * length / peak
-    figure, axes = _figure(rows=2, height=5.0)
-    lines = [axes[0].plot(result.node_z, np.zeros_like(result.node_z), "o-", ms=2)[0],
-             axes[1].plot(result.node_z, np.zeros_like(result.node_z), "o-", ms=2)[0]]
-    for ax, name in zip(axes, ("x", "y"), strict=True):
-        ax.set_ylim(-1.2 * peak * scale, 1.2 * peak * scale)
-        ax.set_ylabel(f"{name} x {scale:.3g} (m)")
-        ax.grid(alpha=0.3)
-    axes[1].set_xlabel("axial position (m)")
-    caption = axes[0].set_title("")
-
-    def draw(frame):
-        i = picks[frame]
-        lines[0].set_ydata(result.node_x[i] * scale)
-        lines[1].set_ydata(result.node_y[i] * scale)
-        j = min(i, len(result.time) - 1)
-        caption.set_text(f"{result.model_name}: t = {result.time[j]:.3f} s, "
-                         f"{rad_s_to_rpm(result.speed[j]):.0f} rpm")
-        return lines
-
-    animation = FuncAnimation(figure, draw, frames=len(picks), blit=False)
-    write_atomic(path, lambda p: animation.save(p, writer=PillowWriter(fps=12)))

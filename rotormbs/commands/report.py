@@ -50,13 +50,14 @@ def _run(args) -> list[Path]:
     from ..model.stability import load_stability
     from ..report import run, write_report
 
+    out = output_folder(args)
     operating = parse_operating_range(args.operating_rpm, "--operating-rpm")
-    probes = [parse_shaft_position(p, "--probe") for p in args.probe] or None
     clearances = [parse_clearance(c, "--clearance") for c in args.clearance]
     fraction = parse_positive(args.clearance_fraction, "--clearance-fraction")
     multiple = parse_positive(args.unbalance_multiple, "--unbalance-multiple")
     max_rpm = parse_positive(args.max_rpm, "--max-rpm") if args.max_rpm else None
     model = load_model(args.model)
+    probes = [parse_shaft_position(p, "--probe", model) for p in args.probe] or None
     stability = load_stability(args.model)
     report = run(model, operating, stability=stability, probes=probes, clearances=clearances,
                  clearance_fraction=fraction, n_modes=args.modes, max_rpm=max_rpm,
@@ -65,7 +66,7 @@ def _run(args) -> list[Path]:
                         "--out", args.out]
                        + [f"--probe {p}" for p in args.probe]
                        + [f"--clearance {c}" for c in args.clearance])
-    written = write_report(report, output_folder(args), command)
+    written = write_report(report, out, command)
     if report.failures:
         raise CriteriaFailed(len(report.failures), written)
     return written
