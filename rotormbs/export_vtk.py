@@ -48,9 +48,11 @@ import numpy as np
 
 from .errors import AnalysisError
 from .export import write_text
+from .runup_frames import rotor_angle
 from .units import rad_s_to_rpm
 
-__all__ = ["PARTS", "export_runup_folder", "mode_series", "runup_series", "write_pvd"]
+__all__ = ["PARTS", "export_runup_folder", "load_runup_folder", "mode_series", "runup_series",
+           "write_pvd"]
 
 #: Cell data ``part``: index into this tuple.
 PARTS = ("shaft", "turbo", "disk", "blade", "bearing")
@@ -98,7 +100,7 @@ def _weights(z_nodes: np.ndarray, z: float) -> np.ndarray:
     return weights
 
 
-def _outer_radius(sections, start: float, z: float) -> float:
+def section_outer_radius(sections, start: float, z: float) -> float:
     """Outer radius (m) of the section that holds ``z`` (m)."""
     edge = start
     for section in sections:
@@ -179,7 +181,7 @@ def _scene(model, recorded: Mapping[str, np.ndarray], bearing_labels: Sequence[s
         z_line = np.union1d(z_line[(z_line >= edges[0] - 1e-12) & (z_line <= edges[-1] + 1e-12)],
                             edges)
         for a, b in zip(z_line[:-1], z_line[1:], strict=True):
-            radius = _outer_radius(sections, z0, 0.5 * (a + b))
+            radius = section_outer_radius(sections, z0, 0.5 * (a + b))
             build.line(build.point((0.0, 0.0, a), weights(name, a), radius),
                        build.point((0.0, 0.0, b), weights(name, b), radius), part)
     disks = [("shaft", d) for d in model.disks]
@@ -349,9 +351,7 @@ def runup_series(arrays: Mapping[str, np.ndarray], model, out_dir, name: str = "
     forces = np.stack([np.asarray(arrays["bearing_force_x_N"], dtype=float),
                        np.asarray(arrays["bearing_force_y_N"], dtype=float)], axis=-1)
     tips = np.asarray(arrays.get("blade_tip_deflection_m", np.zeros((n, 0))), dtype=float)
-    # rotor angle from the recorded speed (trapezoidal rule), zero at the first sample
-    angle = np.concatenate([[0.0], np.cumsum(0.5 * (speed[1:n] + speed[:n - 1])
-                                             * np.diff(time_s[:n]))])
+    angle = rotor_angle(time_s[:n], speed[:n])
     out = Path(out_dir)
     written, frames = [], []
     for frame, i in enumerate(frame_indices(n, max_frames)):
@@ -439,6 +439,14 @@ def export_runup_folder(solution_dir, out_dir=None, model_path: str | None = Non
     (the output folder of ``rotormbs runup``) and the model file it names (or
     ``model_path``), writes :func:`runup_series` into ``out_dir`` (default: the same
     folder). Bad input raises :class:`~rotormbs.errors.AnalysisError` naming it."""
+    arrays, model = load_runup_folder(solution_dir, model_path)
+    return runup_series(arrays, model, out_dir or solution_dir, max_frames=max_frames)
+
+
+def load_runup_folder(solution_dir, model_path: str | None = None):
+    """The arrays of ``runup.npz`` in ``solution_dir`` and the model of the run (the file
+    it names, or ``model_path``). Bad input raises
+    :class:`~rotormbs.errors.AnalysisError` naming it."""
     from .model import load_model
 
     folder = Path(solution_dir)
@@ -465,4 +473,4 @@ def export_runup_folder(solution_dir, out_dir=None, model_path: str | None = Non
     if not Path(path).is_file():
         flag = "--model" if model_path else f"{npz} model_path"
         raise AnalysisError(f"{flag}: expected an existing model file, got {path!r}")
-    return runup_series(arrays, load_model(path), out_dir or folder, max_frames=max_frames)
+    return arrays, load_model(path)

@@ -16,6 +16,7 @@ import pytest
 import rotormbs
 from rotormbs.errors import AnalysisError
 from rotormbs.model import Bearing
+from rotormbs.plot_animation import animation_suffix
 from rotormbs.profiles import SpeedProfile
 
 pytestmark = pytest.mark.exudyn
@@ -135,7 +136,7 @@ def test_runup_cli_with_ffrf_shaft(tmp_path):
                  "smooth", "--to-rpm", "600", "--duration", "0.1", "--quiet", "--out", str(out)])
     assert code == 0
     for name in ("runup.npz", "runup.csv", "runup.json", "amplitude_vs_speed.png",
-                 "waterfall.png", "replay.py", "solution.sol", "animation.gif"):
+                 "waterfall.png", "replay.py", "solution.sol", f"animation{animation_suffix()}"):
         assert (out / name).stat().st_size > 0, name
     summary = json.loads((out / "runup.json").read_text())
     assert summary["complete"] is True and summary["shaft"] == "ffrf"

@@ -14,6 +14,7 @@ import pytest
 
 import rotormbs
 from rotormbs.model import Bearing
+from rotormbs.plot_animation import animation_suffix
 from rotormbs.profiles import SpeedProfile
 
 pytestmark = pytest.mark.exudyn
@@ -75,7 +76,7 @@ def test_runup_cli_writes_every_output(tmp_path):
                  "600", "--duration", "0.3", "--quiet", "--out", str(out)])
     assert code == 0
     for name in ("runup.npz", "runup.csv", "runup.json", "amplitude_vs_speed.png",
-                 "waterfall.png", "replay.py", "solution.sol", "animation.gif",
+                 "waterfall.png", "replay.py", "solution.sol", f"animation{animation_suffix()}",
                  "runup.pvd", "vtk/runup_00000.vtp"):
         assert (out / name).stat().st_size > 0, name
     summary = json.loads((out / "runup.json").read_text())
@@ -121,7 +122,7 @@ def test_interrupted_run_leaves_complete_files(tmp_path):
     assert np.load(out / "runup.npz")["time_s"][-1] == pytest.approx(summary["end_time_s"])
     assert (out / "solution.sol").exists() and not list(out.glob(".*"))
     # Ctrl-C asks to stop: the slow animation and ParaView series are left out
-    assert not (out / "animation.gif").exists() and not (out / "runup.pvd").exists()
+    assert not list(out.glob("animation.*")) and not (out / "runup.pvd").exists()
 
 
 def coarse_ffrf(model):

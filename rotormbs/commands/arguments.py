@@ -18,6 +18,8 @@ The vocabulary, the same in every command (the README's "Command line" states it
   ``--station`` takes one. A point is ``STATION:DOF`` with DOF one of x, y, rx, ry; the
   ``--input`` and ``--output`` of frf and modaltest take one.
 - ``--out DIR``: the output folder, checked (and created) before any computation.
+- ``--animation every:N|strobe``: the frames of a run-up animation, one every N recorded
+  samples or once per revolution at equal rotor angle (:mod:`rotormbs.runup_frames`).
 
 A flag of the wrong form for a command (``--speeds-rpm`` to modal, ``--speed-rpm`` to
 campbell) is refused with the form that command takes.
@@ -221,6 +223,24 @@ def parse_unbalance(text: str, flag: str, model=None):
     if model is not None:
         check_station(model, position, flag)
     return unbalance
+
+
+def parse_animation(text: str, flag: str):
+    """``every:N`` (N a whole number >= 1) or ``strobe`` to a
+    :class:`~rotormbs.runup_frames.FrameSampling`."""
+    from ..runup_frames import FrameSampling
+
+    kind, _, count = text.partition(":")
+    try:
+        if kind == "strobe" and not count:
+            return FrameSampling("strobe")
+        if kind != "every" or not count.isdigit():
+            raise ValueError
+        return FrameSampling("every", int(count))
+    except ValueError:
+        raise AnalysisError(f"{flag}: expected every:N (one frame every N recorded samples, "
+                            f"N >= 1) or strobe (one frame per revolution), got {text!r}"
+                            ) from None
 
 
 def _count(value: str, minimum: int) -> int:

@@ -1,33 +1,58 @@
-"""``rotormbs export SOLUTION_DIR --vtk [--model MODEL] [--frames N] [--out DIR]``: the
-ParaView series (``runup.pvd`` + ``vtk/``) of a finished run-up, from its ``runup.npz``
-(:func:`rotormbs.export_vtk.export_runup_folder`)."""
+"""``rotormbs export SOLUTION_DIR [--vtk] [--animation every:N|strobe] [--model MODEL]
+[--frames N] [--out DIR]``: from a finished run-up's ``runup.npz``, the ParaView series
+(``runup.pvd`` + ``vtk/``, :func:`rotormbs.export_vtk.runup_series`) and the animation
+(``animation.gif``, ``animation.mp4`` where ffmpeg is found,
+:func:`rotormbs.plot_animation.write_animation`)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 from ..errors import AnalysisError
-from .arguments import positive_count
+from .arguments import parse_animation, positive_count
 
 
 def _run(args) -> list[Path]:
-    from ..export_vtk import export_runup_folder
+    if not args.vtk and args.animation is None:
+        raise AnalysisError("--vtk, --animation: expected an export (--vtk, --animation "
+                            "every:N or --animation strobe), got none")
+    animation = (parse_animation(args.animation, "--animation")
+                 if args.animation is not None else None)
+    from ..export_vtk import load_runup_folder, runup_series
 
-    if not args.vtk:
-        raise AnalysisError("--vtk: expected an export format flag (--vtk), got none")
-    written = export_runup_folder(args.solution_dir, args.out, args.model,
-                                  max_frames=args.frames)
-    return [written[-1].parent / "vtk", written[-1]]  # the frames' folder and the collection
+    arrays, model = load_runup_folder(args.solution_dir, args.model)
+    out = Path(args.out or args.solution_dir)
+    written = []
+    if args.vtk:
+        series = runup_series(arrays, model, out, max_frames=args.frames)
+        written += [series[-1].parent / "vtk", series[-1]]  # the frames' folder, the collection
+    if animation is not None:
+        from ..plot_animation import animation_suffix, write_animation
+
+        if len(arrays["time_s"]) < 2:
+            raise AnalysisError(f"SOLUTION_DIR {args.solution_dir}: expected a run-up of two "
+                                "samples or more for an animation, got "
+                                f"{len(arrays['time_s'])}")
+        out.mkdir(parents=True, exist_ok=True)
+        written.append(write_animation(arrays, model, out / f"animation{animation_suffix()}",
+                                       animation))
+    return written
 
 
 def register(command) -> None:
     """Add the ``export`` sub-command (see the module docstring)."""
-    sub = command("export", _run, "ParaView (VTK) series of a finished run-up",
+    from ..runup_frames import MAX_ANIMATION_FRAMES
+
+    sub = command("export", _run, "ParaView (VTK) series or animation of a finished run-up",
                   positional=("solution_dir", "output folder of rotormbs runup (runup.npz)"),
                   out_required=False)
     sub.add_argument("--vtk", action="store_true",
                      help="write runup.pvd and one VTK PolyData file per frame in vtk/")
+    sub.add_argument("--animation", default=None, metavar="every:N|strobe",
+                     help="write animation.gif (animation.mp4 where ffmpeg is found) with "
+                          "one frame every N recorded samples or once per revolution at "
+                          f"equal rotor angle (strobe); at most {MAX_ANIMATION_FRAMES} frames")
     sub.add_argument("--model", default=None,
                      help="model file; default: the one recorded in runup.npz")
     sub.add_argument("--frames", type=positive_count, default=500,
-                     help="largest number of frames, evenly spread over the run (500)")
+                     help="largest number of VTK frames, evenly spread over the run (500)")

@@ -8,11 +8,13 @@ from pathlib import Path
 
 from ..errors import AnalysisError
 from ..mbs.options import BODY_FORMULATIONS, DRIVES
+from ..runup_frames import MAX_ANIMATION_FRAMES
 from ..runup_plan import MAX_STEPS
 from ..units import rpm_to_rad_s
 from .arguments import (
     check_speeds_rpm,
     output_folder,
+    parse_animation,
     parse_positive,
     parse_shaft_position,
     warn,
@@ -85,6 +87,7 @@ def _run(args) -> list[Path]:
 
     out = output_folder(args)
     duration = parse_positive(args.duration, "--duration")
+    animation = parse_animation(args.animation, "--animation")
     profile = _profile(args, duration)
     step = parse_positive(args.step, "--step") if args.step else None
     model = load_model(args.model)
@@ -102,7 +105,7 @@ def _run(args) -> list[Path]:
     result, written = run_to_folder(
         model, args.model, profile, duration, out, step=plan.step, stations=stations,
         options=MultibodyOptions(shaft=args.shaft, turbo=args.turbo, drive=args.drive),
-        progress=not args.quiet)
+        progress=not args.quiet, animation=animation)
     _warn_implausible_orbit(result, model, args.command)
     if not result.complete:
         hint = plan.newton_hint() if result.message.startswith("solver") else ""
@@ -144,6 +147,11 @@ def register(command) -> None:
                      help="turbo formulation, as for --shaft (beam); blade rows are always "
                           "geometrically exact beams")
     sub.add_argument("--quiet", action="store_true", help="no progress line")
+    sub.add_argument("--animation", default="strobe", metavar="every:N|strobe",
+                     help="frames of animation.gif (animation.mp4 where ffmpeg is found): "
+                          "one every N recorded samples, or once per revolution at equal "
+                          f"rotor angle (strobe, default); at most {MAX_ANIMATION_FRAMES}, "
+                          "beyond which every k-th sample or revolution")
     sub.add_argument("--force", action="store_true",
                      help=f"run even above {MAX_STEPS:,} steps (the step count is printed "
                           "before the run)")

@@ -24,14 +24,18 @@ def default_step(profile) -> float:
 
 def run_to_folder(model, model_path: str, profile, duration: float, out_dir, *,
                   step: float | None = None, stations: tuple[float, ...] = (),
-                  options=None, progress: bool = True,
-                  vtk: bool = True) -> tuple[RunupResult, list]:
+                  options=None, progress: bool = True, vtk: bool = True,
+                  animation=None) -> tuple[RunupResult, list]:
     """Run a run-up of ``model`` and write every output into ``out_dir``.
 
     The files of :func:`write_runup`, with the linear model's steady unbalance orbit over
     the run's speed range on the amplitude plot, the solution file ``solution.sol`` (written
     under a temporary name and renamed once the run has ended, complete or not) with its
-    ``replay.py``, ``animation.gif`` and (``vtk``) the ParaView series ``runup.pvd`` with
+    ``replay.py``, the animation (``animation.mp4`` where ffmpeg is found, else
+    ``animation.gif``; frames by ``animation``, a
+    :class:`~rotormbs.runup_frames.FrameSampling`, default once per revolution,
+    :func:`rotormbs.plot_animation.write_animation`) and (``vtk``) the ParaView series
+    ``runup.pvd`` with
     its frames in ``vtk/`` (:func:`rotormbs.export_vtk.runup_series`; a few MB and
     seconds). Returns the result and the files written (``vtk/`` as one folder).
     """
@@ -41,7 +45,8 @@ def run_to_folder(model, model_path: str, profile, duration: float, out_dir, *,
 
     from ..export import ordinary_permissions
     from ..linear.response import unbalance_response
-    from ..plot_runup import write_animation
+    from ..plot_animation import animation_suffix, write_animation
+    from ..runup_frames import STROBE
     from .runup import simulate_runup
     from .settings import IntegratorSettings, check_rotation_per_step
 
@@ -73,12 +78,13 @@ def run_to_folder(model, model_path: str, profile, duration: float, out_dir, *,
     if interrupted:
         # Ctrl-C asks to stop: the animation and the ParaView series (most of the writing
         # time) are left out; `rotormbs export` makes the series from runup.npz later.
-        _stage(progress, "interrupted: animation.gif and the ParaView series left out")
+        _stage(progress, "interrupted: the animation and the ParaView series left out")
         return result, written
     if len(result.time) > 1:
-        _stage(progress, "writing animation.gif")
-        written.append(out / "animation.gif")
-        write_animation(result, written[-1])
+        name = f"animation{animation_suffix()}"
+        _stage(progress, f"writing {name}")
+        written.append(write_animation(runup_arrays(result, model_path), model, out / name,
+                                       animation or STROBE))
     if vtk and len(result.time):
         _stage(progress, "writing the ParaView series runup.pvd")
         from ..export_vtk import runup_series
