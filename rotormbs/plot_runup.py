@@ -123,3 +123,47 @@ def plot_waterfall(result, station_index: int = 0, path=None, title: str = "",
     if path is not None:
         save_figure(figure, path)
     return figure
+
+
+def plot_order_tracking(result, station_index: int = 0, path=None, title: str = "",
+                        orders=(1.0, 2.0)):
+    """Amplitude (m) and phase (deg) of each order of x and y at one station vs rotor speed
+    (rpm), resampled per revolution (:func:`rotormbs.order_tracking.order_track`): the
+    companion of the waterfall, readable for run-ups of a few revolutions."""
+    from .order_tracking import order_track
+
+    figure, (top, bottom) = _figure(rows=2, height=5.5)
+    track = order_track(result.time, result.speed, result.x[:, station_index],
+                        result.y[:, station_index], orders)
+    z = result.stations[station_index]
+    if not len(track.time_s):
+        top.text(0.5, 0.5, "run too short for order tracking (under one revolution)",
+                 ha="center", transform=top.transAxes)
+    rpm = rad_s_to_rpm(track.speed_rad_s)
+    for number, order in enumerate(track.orders):
+        colour = f"C{number}"
+        for values, style, name in ((track.x, "-", "x"), (track.y, "--", "y")):
+            amplitude = np.abs(values[:, number])
+            top.semilogy(rpm, np.where(amplitude > 0, amplitude, np.nan), style, lw=1.0,
+                         color=colour, label=f"{order:g}x, {name}")
+        bottom.plot(rpm, np.degrees(np.angle(track.x[:, number])), ".", ms=2, color=colour,
+                    label=f"{order:g}x, x")
+    if len(track.time_s):
+        bottom_limit = amplitude_axis_bottom(
+            track.speed_rad_s, np.hstack([track.x_amplitude, track.y_amplitude]))
+        if bottom_limit is not None:
+            top.set_ylim(bottom=bottom_limit)
+        blocks = track.revolutions_per_block
+        top.legend(fontsize=7, ncol=2, title_fontsize=7,
+                   title=f"{blocks} revolution{'s' if blocks > 1 else ''} per point")
+    top.set_ylabel("amplitude per order (m)")
+    top.grid(alpha=0.3, which="both")
+    bottom.set_ylabel("phase of x (deg)")
+    bottom.set_ylim(-180, 180)
+    bottom.set_yticks(range(-180, 181, 90))
+    bottom.set_xlabel("rotor speed (rpm)")
+    bottom.grid(alpha=0.3)
+    top.set_title(title or f"{result.model_name}: order tracking at {z:g} m")
+    if path is not None:
+        save_figure(figure, path)
+    return figure

@@ -76,8 +76,8 @@ def test_runup_cli_writes_every_output(tmp_path):
                  "600", "--duration", "0.3", "--quiet", "--out", str(out)])
     assert code == 0
     for name in ("runup.npz", "runup.csv", "runup.json", "amplitude_vs_speed.png",
-                 "waterfall.png", "replay.py", "solution.sol", f"animation{animation_suffix()}",
-                 "runup.pvd", "vtk/runup_00000.vtp"):
+                 "waterfall.png", "order_tracking.png", "replay.py", "solution.sol",
+                 f"animation{animation_suffix()}", "runup.pvd", "vtk/runup_00000.vtp"):
         assert (out / name).stat().st_size > 0, name
     summary = json.loads((out / "runup.json").read_text())
     assert summary["complete"] is True and summary["steps"] > 0

@@ -152,7 +152,8 @@ def runup_arrays(result: RunupResult, model_path: str = "") -> dict[str, np.ndar
 
 def write_runup(result: RunupResult, out_dir, model_path: str = "",
                 solution_file: str | None = None, linear=None) -> list:
-    """Write runup.npz, runup.csv, runup.json and the two PNGs into ``out_dir``.
+    """Write runup.npz, runup.csv, runup.json and the PNGs (amplitude vs speed, waterfall
+    and order tracking of the station with the largest orbit) into ``out_dir``.
 
     Each file is written atomically. ``solution_file`` (already complete) gets a
     ``replay.py`` beside it; ``linear`` is passed to the amplitude plot.
@@ -160,7 +161,7 @@ def write_runup(result: RunupResult, out_dir, model_path: str = "",
     from pathlib import Path
 
     from ..export import write_atomic, write_json, write_text
-    from ..plot_runup import plot_amplitude_vs_speed, plot_waterfall
+    from ..plot_runup import plot_amplitude_vs_speed, plot_order_tracking, plot_waterfall
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -194,6 +195,8 @@ def write_runup(result: RunupResult, out_dir, model_path: str = "",
         main_station = int(np.argmax(np.max(result.orbit_radius, axis=0)))
         written.append(out / "waterfall.png")
         plot_waterfall(result, main_station, written[-1])
+        written.append(out / "order_tracking.png")
+        plot_order_tracking(result, main_station, written[-1])
     if solution_file is not None and Path(solution_file).exists():
         import os
 
