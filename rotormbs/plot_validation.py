@@ -8,8 +8,12 @@ import numpy as np
 from .units import rad_s_to_hz, rad_s_to_rpm
 
 
-def plot_overlay(diagram, overlay, path, title):
+def plot_overlay(diagram, identified, path, title):
+    """The linear Campbell diagram (Hz over rpm) with the identified poles ``identified``
+    (rows of :func:`rotormbs.validate.checks.match_identified`): hollow circles where a
+    linear mode of the same whirl matches, crosses where none does."""
     from .plot import _figure, save_figure
+    from .validate.checks import MATCH_TOLERANCE
 
     figure, axes = _figure()
     rpm = rad_s_to_rpm(diagram.speeds_rad_s)
@@ -17,21 +21,23 @@ def plot_overlay(diagram, overlay, path, title):
         axes.plot(rpm, rad_s_to_hz(diagram.damped_frequency_rad_s[:, k]), color="0.6", lw=1,
                   label="linear model" if k == 0 else None)
     shown = set()
-    for speed, found in overlay:
-        for w in found:
-            kind = "forward" if w > 0 else "backward"
-            color = "tab:red" if w > 0 else "tab:blue"
-            if abs(w) <= 1.3 * np.max(diagram.damped_frequency_rad_s):
-                axes.plot(rad_s_to_rpm(speed), rad_s_to_hz(abs(w)), "o", mfc="none",
-                          color=color, label=None if kind in shown else
-                          f"multibody, identified {kind}")
-                shown.add(kind)
+    for point in identified:
+        whirl, matched = point["whirl"], point["linear_mode"] is not None
+        color = "tab:red" if whirl == "forward" else "tab:blue"
+        label = (f"multibody, identified {whirl}" if matched else
+                 f"multibody, {whirl}, no linear mode within {MATCH_TOLERANCE:.0%}")
+        axes.plot(rad_s_to_rpm(point["speed_rad_s"]), point["frequency_hz"],
+                  "o" if matched else "x", mfc="none", ms=6 if matched else 7,
+                  mew=1.0 if matched else 1.6, color=color,
+                  label=None if label in shown else label)
+        shown.add(label)
     axes.set_xlabel("rotor speed (rpm)")
     axes.set_ylabel("damped natural frequency (Hz)")
     axes.set_title(title)
     axes.grid(alpha=0.3)
     axes.legend(fontsize=8)
     save_figure(figure, path)
+    return figure
 
 
 def plot_frf_overlay(data, speed, path, title):

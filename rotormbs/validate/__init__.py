@@ -31,12 +31,15 @@ Checks (each with error, tolerance and verdict):
 """
 
 from .checks import (
+    MATCH_TOLERANCE,
     Check,
+    IdentifiedPoint,
     campbell_checks,
     campbell_diagram,
     conservative,
     high_mode_checks,
     identify_at_speed,
+    match_identified,
     standstill_checks,
 )
 from .report import report_markdown, validation_dict
@@ -44,7 +47,9 @@ from .response import frf_checks, runup_note, runup_peak_check, steady_peak_spee
 from .run import Validation, default_speeds, run, write_validation
 
 __all__ = [
+    "MATCH_TOLERANCE",
     "Check",
+    "IdentifiedPoint",
     "Validation",
     "campbell_checks",
     "campbell_diagram",
@@ -53,6 +58,7 @@ __all__ = [
     "frf_checks",
     "high_mode_checks",
     "identify_at_speed",
+    "match_identified",
     "report_markdown",
     "run",
     "runup_note",

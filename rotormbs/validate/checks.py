@@ -34,6 +34,29 @@ class Check:
                    float(tolerance), bool(error <= tolerance))
 
 
+#: Largest relative distance (in signed damped frequency) at which an identified pole of a
+#: Campbell overlay counts as the linear mode of the same whirl: above the 1 % of the
+#: checks, for the untracked and the heavily damped modes, whose identification is looser.
+MATCH_TOLERANCE = 0.03
+
+
+@dataclass(frozen=True)
+class IdentifiedPoint:
+    """One pole identified from a kicked transient at constant speed.
+
+    ``frequency_rad_s`` is signed by whirl (positive forward); ``amplitude_m`` is the
+    modulus of the pole's complex amplitude of x + i y at the start of the fitted record
+    (m, the radius of its whirl orbit there), ``relative_amplitude`` the same over the
+    strongest pole's.
+    """
+
+    speed_rad_s: float
+    frequency_rad_s: float
+    damping_ratio: float
+    amplitude_m: float
+    relative_amplitude: float
+
+
 def conservative(model: RotorModel) -> RotorModel:
     """The model without damping: bearing damping zero, AMBs reduced to their position
     stiffness k_s + k_i K_p (no derivative term, hence no filter)."""
@@ -123,7 +146,10 @@ def campbell_checks(model: RotorModel, speeds, n_modes: int = 4, tolerance: floa
                     record: float | None = None, step: float | None = None, options=None,
                     max_frequency: float | None = None, progress: bool = False):
     """Linear Campbell vs identified whirl frequencies at each speed, for the tracked modes
-    below ``max_frequency`` (rad/s) at the first speed (the first pair always)."""
+    below ``max_frequency`` (rad/s) at the first speed (the first pair always).
+
+    Returns the checks, the linear diagram and the overlay: every pole identified at any
+    speed stronger than 1e-3 of the strongest, as :class:`IdentifiedPoint`."""
     speeds = np.asarray(speeds, dtype=float)
     diagram = campbell_diagram(model, speeds, n_modes)
     if max_frequency is not None:
@@ -143,7 +169,10 @@ def campbell_checks(model: RotorModel, speeds, n_modes: int = 4, tolerance: floa
         strength = np.linalg.norm(fit.amplitudes, axis=1)
         strong = strength > 1e-3 * strength.max()
         found = fit.frequency_rad_s[strong]
-        overlay.append((float(speed), found.tolist()))
+        overlay += [IdentifiedPoint(float(speed), float(w), float(zeta), float(a),
+                                    float(a / strength.max()))
+                    for w, zeta, a in zip(found, fit.damping_ratio[strong], strength[strong],
+                                          strict=True)]
         for k in range(n_modes):
             w_lin = diagram.damped_frequency_rad_s[i, k]
             whirl = diagram.whirl[i][k]
@@ -224,3 +253,43 @@ def _match_poles(targets, found) -> list:
             matched[i] = float(found[j])
             used.add(j)
     return matched
+
+
+def match_identified(model: RotorModel, points, max_frequency: float,
+                     tolerance: float = MATCH_TOLERANCE) -> list[dict]:
+    """Each identified point up to ``max_frequency`` (rad/s; the range of the overlay
+    figure) with the linear mode at its speed nearest to it in signed damped frequency
+    (same whirl; a mixed mode either sign), or none within ``tolerance`` (relative): then
+    ``"linear_mode"`` is None and the point is one the linear model does not have (a pole
+    of the fit, a drive or numerical mode). Dicts for ``validation.json``; frequencies in
+    Hz, speeds in rad/s and rpm."""
+    from ..linear.modal import modal
+
+    rows, linear = [], {}
+    for point in points:
+        if abs(point.frequency_rad_s) > max_frequency:
+            continue
+        if point.speed_rad_s not in linear:
+            modes = modal(model, point.speed_rad_s, n_modes=60)
+            linear[point.speed_rad_s] = [
+                (sign * w, k + 1, whirl)
+                for k, (w, whirl) in enumerate(zip(modes.damped_frequency_rad_s, modes.whirl,
+                                                   strict=True))
+                for sign in ((1, -1) if whirl == "mixed" else
+                             (1,) if whirl == "forward" else (-1,))]
+        candidates = [(abs(point.frequency_rad_s - w) / abs(w), w, k, whirl)
+                      for w, k, whirl in linear[point.speed_rad_s]
+                      if np.sign(w) == np.sign(point.frequency_rad_s)]
+        best = min(candidates, default=None)
+        match = None
+        if best is not None and best[0] <= tolerance:
+            match = {"mode": best[2], "whirl": best[3],
+                     "frequency_hz": abs(best[1]) / (2 * math.pi),
+                     "relative_distance": best[0]}
+        rows.append({"speed_rad_s": point.speed_rad_s,
+                     "speed_rpm": rad_s_to_rpm(point.speed_rad_s),
+                     "frequency_hz": abs(point.frequency_rad_s) / (2 * math.pi),
+                     "whirl": "forward" if point.frequency_rad_s > 0 else "backward",
+                     "damping_ratio": point.damping_ratio, "amplitude_m": point.amplitude_m,
+                     "relative_amplitude": point.relative_amplitude, "linear_mode": match})
+    return rows

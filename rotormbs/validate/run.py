@@ -36,6 +36,8 @@ class Validation:
     frf_speed: float
     frf_data: tuple
     notes: list = field(default_factory=list)
+    #: the overlay's points with their linear modes (:func:`~.checks.match_identified`)
+    identified: list = field(default_factory=list)
 
     @property
     def failed(self) -> int:
@@ -119,7 +121,7 @@ def run(model: RotorModel, speeds=None, *, quick: bool = False, jobs: int = 1,
         One line per stage on stderr, with its wall time.
     """
     from ..linear.campbell import campbell
-    from .checks import campbell_diagram, standstill_checks
+    from .checks import campbell_diagram, match_identified, standstill_checks
     from .response import runup_note
 
     speeds = default_speeds(model, quick) if speeds is None else np.asarray(speeds, float)
@@ -167,7 +169,15 @@ def run(model: RotorModel, speeds=None, *, quick: bool = False, jobs: int = 1,
     dense = campbell(model, np.linspace(float(np.min(speeds)), float(np.max(speeds)), 41)
                      if np.ptp(speeds) > 0 else np.r_[speeds, speeds + 1.0],
                      n_modes=diagram.eigenvalues.shape[1])
-    return Validation(model, speeds, checks, dense, overlay, frf_speed, frf_data, notes)
+    identified = match_identified(model, overlay, overlay_limit(dense))
+    return Validation(model, speeds, checks, dense, overlay, frf_speed, frf_data, notes,
+                      identified)
+
+
+def overlay_limit(diagram) -> float:
+    """Highest identified frequency (rad/s) the Campbell overlay shows: 1.3 times the
+    highest linear one."""
+    return 1.3 * float(np.max(diagram.damped_frequency_rad_s))
 
 
 def write_validation(validation: Validation, out_dir, command: str = "") -> list:
@@ -182,15 +192,17 @@ def write_validation(validation: Validation, out_dir, command: str = "") -> list
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     name = validation.model.name
-    plot_overlay(validation.campbell, validation.overlay, out / "campbell_overlay.png",
+    plot_overlay(validation.campbell, validation.identified, out / "campbell_overlay.png",
                  f"{name}: Campbell")
     plot_frf_overlay(validation.frf_data, validation.frf_speed, out / "frf_overlay.png",
                      f"{name}: FRF")
     figures = [("Campbell: linear model and identified multibody frequencies",
                 "campbell_overlay.png"),
                ("FRF: linear model and multibody transient", "frf_overlay.png")]
-    return [write_json(out / "validation.json", validation_dict(validation.checks)),
+    return [write_json(out / "validation.json",
+                       validation_dict(validation.checks, validation.identified)),
             write_text(out / "report.md", report_markdown(name, validation.checks, figures,
                                                           command=command,
-                                                          notes=validation.notes)),
+                                                          notes=validation.notes,
+                                                          identified=validation.identified)),
             out / "campbell_overlay.png", out / "frf_overlay.png"]
