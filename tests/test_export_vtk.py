@@ -259,3 +259,14 @@ def test_modal_command_writes_a_series_per_mode(tmp_path):
     field = read_vtp(frames[0][1])["field"]
     assert field["speed_rpm"][0] == pytest.approx(1000.0)
     assert set(field) >= {"time_s", "speed_rad_s", "damped_frequency_hz", "phase_deg"}
+
+
+def test_export_checks_its_output_folder_first(tmp_path, capsys):
+    """--out on a file ends with exit code 2 and one line before runup.npz is read (the
+    folder given holds no run-up, which would be the other error)."""
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    assert main(["export", str(tmp_path / "none"), "--vtk", "--out", str(blocker)]) == 2
+    assert capsys.readouterr().err == (
+        f"rotormbs export: error: --out {blocker}: expected a folder, but it is a file\n")
+    assert not (tmp_path / "none").exists()

@@ -6,10 +6,11 @@
 
 from __future__ import annotations
 
+import argparse
 from pathlib import Path
 
 from ..errors import AnalysisError
-from .arguments import parse_animation, positive_count
+from .arguments import output_folder, parse_animation, positive_count
 
 
 def _run(args) -> list[Path]:
@@ -20,8 +21,11 @@ def _run(args) -> list[Path]:
                  if args.animation is not None else None)
     from ..export_vtk import load_runup_folder, runup_series
 
+    # an --out folder is checked before anything is read or drawn; the default, the run-up's
+    # own folder, once it has been found to hold a run-up
+    out = output_folder(args) if args.out is not None else None
     arrays, model = load_runup_folder(args.solution_dir, args.model)
-    out = Path(args.out or args.solution_dir)
+    out = out or output_folder(argparse.Namespace(out=args.solution_dir))
     written = []
     if args.vtk:
         series = runup_series(arrays, model, out, max_frames=args.frames)
@@ -33,7 +37,6 @@ def _run(args) -> list[Path]:
             raise AnalysisError(f"SOLUTION_DIR {args.solution_dir}: expected a run-up of two "
                                 "samples or more for an animation, got "
                                 f"{len(arrays['time_s'])}")
-        out.mkdir(parents=True, exist_ok=True)
         written.append(write_animation(arrays, model, out / f"animation{animation_suffix()}",
                                        animation))
     return written
