@@ -31,7 +31,7 @@ import numpy as np
 
 from ..linear.joint import contact_annulus_stiffnesses
 
-__all__ = ["BearingSensors", "add_bearing", "add_bolted_joint", "cross_coupled",
+__all__ = ["AmbSwitch", "BearingSensors", "add_bearing", "add_bolted_joint", "cross_coupled",
            "joint_connector_stiffness", "joint_ring"]
 
 
@@ -43,12 +43,33 @@ def _utilities():
 
 
 @dataclass(frozen=True)
+class AmbSwitch:
+    """The magnetic bearing's share of its connectors, to scale when it fails.
+
+    ``parts``: (object, parameter, full value, the law's share of it) of the connectors'
+    parameters; ``factors``: the mutable factor of a law in a user function (saturated
+    AMB). :meth:`set_factor` makes the bearing's force that of the law times ``factor``
+    (1: working, 0: off), the rest of the bearing item kept.
+    """
+
+    parts: tuple = ()
+    factors: tuple = ()
+
+    def set_factor(self, mbs, factor: float) -> None:
+        for number, name, full, share in self.parts:
+            mbs.SetObjectParameter(number, name, full - (1.0 - factor) * share)
+        for holder in self.factors:
+            holder["factor"] = float(factor)
+
+
+@dataclass(frozen=True)
 class BearingSensors:
     """A bearing's label and the force sensors whose x, y columns sum to its force on
-    the ground (k x convention)."""
+    the ground (k x convention); ``amb`` switches an AMB's law off (None otherwise)."""
 
     label: str
     sensors: tuple[int, ...]
+    amb: AmbSwitch | None = None
 
 
 def cross_coupled(bearing) -> bool:
@@ -162,6 +183,13 @@ def add_bearing(mbs, ground: int, body, bearing, label: str,
         if law.derivative_filter_time_constant == 0.0:
             c -= law.equivalent_damping * np.eye(2)
     k_axial, c_axial = axial
+    share_k = np.zeros(2)
+    share_c = np.zeros(2)
+    if law is not None and not saturated:
+        share_k[:] = law.equivalent_stiffness
+        if law.derivative_filter_time_constant == 0.0:
+            share_c[:] = law.equivalent_damping
+    parts = []
     if cross_coupled(bearing):
         stiffness, damping = np.zeros((6, 6)), np.zeros((6, 6))
         stiffness[:2, :2], damping[:2, :2] = k, c
@@ -172,6 +200,9 @@ def add_bearing(mbs, ground: int, body, bearing, label: str,
                            body.rigid_marker(z)],
             stiffness=stiffness, damping=damping))
         force = exu.OutputVariableType.ForceLocal
+        if law is not None:
+            parts += [(connector, "stiffness", stiffness, np.diag([*share_k, 0, 0, 0, 0])),
+                      (connector, "damping", damping, np.diag([*share_c, 0, 0, 0, 0]))]
     else:
         connector = mbs.AddObject(ut.ObjectConnectorCartesianSpringDamper(
             markerNumbers=[mbs.AddMarker(ut.MarkerBodyPosition(bodyNumber=ground,
@@ -179,21 +210,34 @@ def add_bearing(mbs, ground: int, body, bearing, label: str,
                            body.position_marker(z)],
             stiffness=[k[0, 0], k[1, 1], k_axial], damping=[c[0, 0], c[1, 1], c_axial]))
         force = exu.OutputVariableType.Force
+        if law is not None:
+            parts += [(connector, "stiffness", np.array([k[0, 0], k[1, 1], k_axial]),
+                       np.r_[share_k, 0.0]),
+                      (connector, "damping", np.array([c[0, 0], c[1, 1], c_axial]),
+                       np.r_[share_c, 0.0])]
     sensors = [mbs.AddSensor(ut.SensorObject(objectNumber=connector, outputVariableType=force,
                                              storeInternal=True))]
+    factors = []
     if saturated:
+        factors.append({"factor": 1.0})
         sensors.append(mbs.AddSensor(ut.SensorBody(
-            bodyNumber=_saturated_amb(mbs, law, body.position_marker(z), z),
+            bodyNumber=_saturated_amb(mbs, law, body.position_marker(z), z, factors[0]),
             outputVariableType=exu.OutputVariableType.Force, storeInternal=True)))
     elif law is not None and law.derivative_filter_time_constant > 0.0:
-        branch = _amb_filter(mbs, law, body.position_marker(z), ground, z)
+        branch, damper = _amb_filter(mbs, law, body.position_marker(z), ground, z)
+        for number in (branch, damper):
+            values = np.array(mbs.GetObjectParameter(number, "stiffness" if number == branch
+                                                     else "damping"), dtype=float)
+            parts.append((number, "stiffness" if number == branch else "damping", values,
+                          values.copy()))
         sensors.append(mbs.AddSensor(ut.SensorObject(
             objectNumber=branch, outputVariableType=exu.OutputVariableType.Force,
             storeInternal=True)))
-    return BearingSensors(label, tuple(sensors))
+    switch = AmbSwitch(tuple(parts), tuple(factors)) if law is not None else None
+    return BearingSensors(label, tuple(sensors), switch)
 
 
-def _amb_filter(mbs, law, journal_marker: int, ground: int, z: float) -> int:
+def _amb_filter(mbs, law, journal_marker: int, ground: int, z: float) -> tuple[int, int]:
     r"""Derivative roll-off of an AMB as a Maxwell element (exact for the linear law).
 
     The filtered derivative force :math:`k_i K_d\, s x/(1 + s\tau)` is that of a spring
@@ -202,7 +246,9 @@ def _amb_filter(mbs, law, journal_marker: int, ground: int, z: float) -> int:
     linear model's filter state. The point carries a small mass
     :math:`m = 10^{-4}\tau c` (it must have one): its own pole :math:`-c/m` lies 1e4
     times beyond the filter's, and it moves the filter pole by a relative 1e-4.
-    Returns the spring connector (its force is the branch's force on the rotor).
+    Returns the spring connector (its force is the branch's force on the rotor) and the
+    damper to ground (scaled with it when the bearing fails, so the filter's time
+    constant stays).
     """
     _, ut = _utilities()
     c = law.current_gain * law.kd
@@ -215,13 +261,13 @@ def _amb_filter(mbs, law, journal_marker: int, ground: int, z: float) -> int:
         damping=[0.0, 0.0, 0.0], offset=[0.0, 0.0, z]))
     ground_marker = mbs.AddMarker(ut.MarkerBodyPosition(bodyNumber=ground,
                                                         localPosition=[0.0, 0.0, 0.0]))
-    mbs.AddObject(ut.ObjectConnectorCartesianSpringDamper(
+    damper = mbs.AddObject(ut.ObjectConnectorCartesianSpringDamper(
         markerNumbers=[ground_marker, point_marker], stiffness=[0.0, 0.0, 0.0],
         damping=[c, c, 0.0]))
-    return branch
+    return branch, damper
 
 
-def _saturated_amb(mbs, law, journal_marker: int, z: float) -> int:
+def _saturated_amb(mbs, law, journal_marker: int, z: float, scale=None) -> int:
     r"""An AMB whose control current saturates at ``law.saturation_current``.
 
     The force on the rotor, per axis, is :math:`f = -k_s x - k_i\,\mathrm{sat}(K_p x +
@@ -231,8 +277,10 @@ def _saturated_amb(mbs, law, journal_marker: int, z: float) -> int:
     ``SphericalJoint``) and the filter point u carries the law as a force user function
     with its exact (piecewise constant) Jacobian, so Newton converges as for a linear law;
     the filter point obeys :math:`c\dot u = k_m (x - u)` as in :func:`_amb_filter`.
+    ``scale["factor"]`` (default 1) multiplies the law's force on P (a failing bearing).
     Returns the object; its ``Force`` output on P is the bearing force (k x convention).
     """
+    scale = {"factor": 1.0} if scale is None else scale
     _, ut = _utilities()
     k_s, k_i = law.position_stiffness, law.current_gain
     kp, kd, limit = law.kp, law.kd, law.saturation_current
@@ -256,7 +304,8 @@ def _saturated_amb(mbs, law, journal_marker: int, z: float) -> int:
     def force(mbs_, t, item, q, q_t):
         f = np.zeros(n)
         for axis in (0, 1):
-            f[axis] = -k_s * q[axis] - k_i * min(max(current(q, q_t, axis), -limit), limit)
+            f[axis] = scale["factor"] * (
+                -k_s * q[axis] - k_i * min(max(current(q, q_t, axis), -limit), limit))
             if filtered:
                 f[3 + axis] = k_m * (q[axis] - q[3 + axis]) - c * q_t[3 + axis]
         return f
@@ -264,16 +313,18 @@ def _saturated_amb(mbs, law, journal_marker: int, z: float) -> int:
     def jacobian(mbs_, t, item, q, q_t, f_q, f_v):
         # -d(force)/dq times f_q, -d(force)/dq_t times f_v
         j = np.zeros((n, n))
+        factor = scale["factor"]
         for axis in (0, 1):
             active = float(abs(current(q, q_t, axis)) < limit)
             if filtered:
                 u = 3 + axis
-                j[axis, axis] = f_q * (k_s + k_i * active * (kp + kd / tau))
-                j[axis, u] = -f_q * k_i * active * kd / tau
+                j[axis, axis] = factor * f_q * (k_s + k_i * active * (kp + kd / tau))
+                j[axis, u] = -factor * f_q * k_i * active * kd / tau
                 j[u, axis] = -f_q * k_m
                 j[u, u] = f_q * k_m + f_v * c
             else:
-                j[axis, axis] = f_q * (k_s + k_i * active * kp) + f_v * k_i * active * kd
+                j[axis, axis] = factor * (f_q * (k_s + k_i * active * kp)
+                                          + f_v * k_i * active * kd)
         return j
 
     law_object = mbs.AddObject(ut.ObjectGenericODE2(

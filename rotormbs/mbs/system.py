@@ -10,8 +10,10 @@ r"""A rotor model file as an Exudyn multibody system, assembled from its parts.
    masses (disks, unbalances);
 2. the bolted joints between shaft and turbo and the blade rows on the turbo
    (:mod:`rotormbs.mbs.connectors`, :mod:`rotormbs.mbs.blades`);
-3. the bearings, with the axial spring at the first flexible one;
-4. the drive (:mod:`rotormbs.mbs.drive`) and the sensors.
+3. the bearings, with the axial spring at the first flexible one, and the touchdown
+   bearings (:mod:`rotormbs.mbs.touchdown`);
+4. the drive (:mod:`rotormbs.mbs.drive`), the sensors, and gravity (the model's vector
+   as a mass-proportional load on every body, if it is not zero).
 
 Steps 2-4 use only the body interface of :mod:`rotormbs.mbs.bodies`, so every connector
 works on both formulations. Both formulations take their stations from the linear
@@ -33,8 +35,9 @@ from .bodies import outer_radius_at, rigid_masses, rotor_mass, rotor_polar_inert
 from .connectors import BearingSensors, add_bearing, add_bolted_joint
 from .drive import add_drive, drive_constants
 from .options import MultibodyOptions
+from .touchdown import TouchdownHandles, add_touchdown_bearing
 
-__all__ = ["MultibodyRotor", "build_multibody", "natural_frequencies_at_rest"]
+__all__ = ["MultibodyRotor", "add_gravity", "build_multibody", "natural_frequencies_at_rest"]
 
 
 @dataclass(eq=False)
@@ -65,6 +68,8 @@ class MultibodyRotor:
         Displacement sensors along the shaft and their stations (m), if asked for.
     blade_sensors
         Per blade row: label, root node sensor and tip node sensor of its first group.
+    touchdown
+        The touchdown bearings' items (:class:`~rotormbs.mbs.touchdown.TouchdownHandles`).
     """
 
     model: RotorModel
@@ -82,6 +87,7 @@ class MultibodyRotor:
     node_sensors: list[int] = field(default_factory=list)
     nodes_z: np.ndarray = field(default_factory=lambda: np.zeros(0))
     blade_sensors: list[tuple[str, int, int]] = field(default_factory=list)
+    touchdown: list[TouchdownHandles] = field(default_factory=list)
 
     @property
     def shaft(self) -> str:
@@ -136,8 +142,11 @@ def build_multibody(
     import exudyn.utilities as ut
 
     options = options or MultibodyOptions()
-    recorded = sorted(set(model_stations(model)) | {float(s) for s in stations})
-    meshes = model_mesh(model, recorded)
+    touchdown_shaft = [t.position for t in model.touchdown_bearings if t.body == "shaft"]
+    recorded = sorted(set(model_stations(model)) | {float(s) for s in stations}
+                      | set(touchdown_shaft))
+    meshes = model_mesh(model, recorded + [(t.body, t.position) for t in
+                                           model.touchdown_bearings if t.body != "shaft"])
     system_container = exu.SystemContainer()
     mbs = system_container.AddSystem()
 
@@ -147,6 +156,7 @@ def build_multibody(
     # points there); a beam shaft carries it rigidly from the joint's shaft node.
     joint_plane = "turbo_position" if options.shaft == "ffrf" else "shaft_position"
     shaft_interfaces = ([(b.position, False) for b in model.bearings]
+                        + [(z, False) for z in touchdown_shaft]
                         + [(getattr(j, joint_plane), True) for j in model.joints])
     shaft = _body(mbs, "shaft", model.shaft, 0.0, meshes.body("shaft").mesh, shaft_masses,
                   shaft_interfaces, recorded, options, initial_speed)
@@ -158,7 +168,9 @@ def build_multibody(
     if model.turbo is not None:
         turbo_model = model.turbo
         turbo_interfaces = ([(j.turbo_position, True) for j in model.joints]
-                            + [(row.position, True) for row in model.blade_rows])
+                            + [(row.position, True) for row in model.blade_rows]
+                            + [(t.position, False) for t in model.touchdown_bearings
+                               if t.body == turbo_model.name])
         turbo = _body(mbs, turbo_model.name, turbo_model.sections, turbo_model.start,
                       meshes.body(turbo_model.name).mesh,
                       rigid_masses(turbo_model.disks, (), turbo_model.outer_radius_at,
@@ -187,6 +199,11 @@ def build_multibody(
         if sensors is not None:
             rotor.bearing_sensors.append(sensors)
 
+    for number, item in enumerate(model.touchdown_bearings, start=1):
+        rotor.touchdown.append(add_touchdown_bearing(
+            mbs, rotor.bodies[item.body], item, item.name or f"touchdown bearing {number}",
+            model.gravity, initial_speed))
+
     rotor.drive = add_drive(mbs, ground, shaft.spin_marker(),
                             *drive_constants(rotor.polar_inertia, options), initial_speed)
     for z in recorded:
@@ -196,7 +213,31 @@ def build_multibody(
     if node_sensors:
         rotor.node_sensors = shaft.node_sensors()
         rotor.nodes_z = np.asarray(shaft.node_positions)
+    if any(model.gravity):
+        add_gravity(mbs, model.gravity)
     return rotor
+
+
+#: Exudyn body types that carry the rotor's mass (the connectors' auxiliary points,
+#: of 1e-6 kg and less, and the touchdown races, whose law carries their weight, are not).
+_MASSIVE_BODIES = ("RigidBody", "BeamGeometricallyExact3D", "FFRFreducedOrder",
+                   "ANCFCable", "ANCFBeam", "MassPoint")
+
+
+def add_gravity(mbs, gravity) -> int:
+    """Gravity ``gravity`` (m/s^2, global axes) as a ``LoadMassProportional`` on every body
+    that carries the rotor's mass; returns the number of bodies loaded."""
+    import exudyn.utilities as ut
+
+    loaded = 0
+    for number in range(mbs.systemData.NumberOfObjects()):
+        if mbs.GetObject(number)["objectType"] not in _MASSIVE_BODIES:
+            continue
+        marker = mbs.AddMarker(ut.MarkerBodyMass(bodyNumber=number))
+        mbs.AddLoad(ut.LoadMassProportional(markerNumber=marker,
+                                            loadVector=[float(g) for g in gravity]))
+        loaded += 1
+    return loaded
 
 
 def natural_frequencies_at_rest(model: RotorModel,

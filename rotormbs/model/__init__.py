@@ -7,7 +7,8 @@ made with :func:`dataclasses.replace`; nothing mutates a model once it is built.
 
 Modules: :mod:`~rotormbs.model.items` (material, shaft section, disk, bearing, unbalance),
 :mod:`~rotormbs.model.amb` (magnetic bearing law), :mod:`~rotormbs.model.turbo` (turbo body,
-bolted joints, blade rows), :mod:`~rotormbs.model.rotor` (the whole rotor),
+bolted joints, blade rows), :mod:`~rotormbs.model.touchdown` (touchdown bearings),
+:mod:`~rotormbs.model.rotor` (the whole rotor),
 :mod:`~rotormbs.model.reader` (model files) and :mod:`~rotormbs.model.validators` (the
 checks they share). The model holds data only; the physics that uses it is in
 :mod:`rotormbs.linear` and :mod:`rotormbs.mbs`.
@@ -17,6 +18,7 @@ from .amb import MU_0, MagneticBearingLaw
 from .items import BEARING_TYPES, Bearing, Disk, Material, ShaftSection, Unbalance
 from .reader import load_model, model_from_dict
 from .rotor import RotorModel
+from .touchdown import TouchdownBearing
 from .turbo import JOINT_TYPES, BladeRow, BoltedJoint, TurboBody
 
 __all__ = [
@@ -31,6 +33,7 @@ __all__ = [
     "Material",
     "RotorModel",
     "ShaftSection",
+    "TouchdownBearing",
     "TurboBody",
     "Unbalance",
     "load_model",

@@ -15,11 +15,12 @@ from ..errors import ModelError
 from .amb import MagneticBearingLaw
 from .items import Bearing, Disk, Material, ShaftSection, Unbalance
 from .rotor import RotorModel
+from .touchdown import TouchdownBearing, check_gravity
 from .turbo import BladeRow, BoltedJoint, TurboBody
 from .validators import _check_keys, _number, _positive, _where
 
 _TOP_KEYS = ("rotor", "materials", "shaft", "disk", "bearing", "unbalance", "turbo", "joint",
-             "blade_row")
+             "blade_row", "touchdown_bearing")
 #: Tables read by other modules from the same file; the rotor loader leaves them alone.
 _OTHER_TABLES = ("structure", "stability")
 _MATERIAL_KEYS = ("E", "G", "nu", "rho")
@@ -38,7 +39,11 @@ _JOINT_KEYS = ("type", "shaft_position", "turbo_position", "k_f", "k_q", "inner_
                "outer_radius", "name")
 _BLADE_ROW_KEYS = ("name", "position", "blades", "groups", "root_radius", "length", "width",
                    "thickness", "area", "second_moment", "material", "elements",
-                   "first_angle_deg")
+                   "first_angle_deg", "casing_radius")
+_TOUCHDOWN_KEYS = ("name", "position", "radial_clearance", "journal_radius",
+                   "contact_stiffness", "contact_exponent", "contact_damping",
+                   "friction_coefficient", "friction_velocity", "race_mass",
+                   "race_polar_inertia", "race_drag", "housing_stiffness", "housing_damping")
 
 
 def _array_of_tables(document: Mapping, key: str) -> list:
@@ -211,8 +216,31 @@ def _parse_blade_rows(entries: list, materials, prefix: str) -> tuple:
                 elements=entry.get("elements", 3),
                 first_angle_deg=entry.get("first_angle_deg", 0.0),
                 name=str(entry.get("name", f"blade row {number}")),
+                casing_radius=entry.get("casing_radius"),
             ))
     return tuple(rows)
+
+
+def _parse_touchdown_bearings(entries: list, prefix: str) -> tuple:
+    """``position`` is a shaft position (m) or ``"BODY@POS"`` (``"turbo@0.34"``)."""
+    items = []
+    for number, entry in enumerate(entries, start=1):
+        with _where(f"{prefix}: touchdown bearing {number}"):
+            _check_keys(entry, _TOUCHDOWN_KEYS, required=tuple(
+                k for k in _TOUCHDOWN_KEYS if k != "name"))
+            fields = dict(entry)
+            body, position = "shaft", fields.pop("position")
+            if isinstance(position, str):
+                body, at, text = position.rpartition("@")
+                try:
+                    if not (at and body):
+                        raise ValueError
+                    position = float(text)
+                except ValueError:
+                    raise ModelError(f"position must be a number (in m) or 'BODY@POS' (e.g. "
+                                     f"'turbo@0.34'), got {entry['position']!r}") from None
+            items.append(TouchdownBearing(position=position, body=body, **fields))
+    return tuple(items)
 
 
 def model_from_dict(document: Mapping, source: str = "<model>") -> RotorModel:
@@ -221,7 +249,7 @@ def model_from_dict(document: Mapping, source: str = "<model>") -> RotorModel:
         _check_keys(document, _TOP_KEYS + _OTHER_TABLES, required=("shaft",))
         rotor = document.get("rotor", {})
     with _where(f"{source}: [rotor]"):
-        _check_keys(rotor, ("name",))
+        _check_keys(rotor, ("name", "gravity"))
     materials = _parse_materials(document, source)
     with _where(source):
         shaft_entries = _array_of_tables(document, "shaft")
@@ -230,6 +258,7 @@ def model_from_dict(document: Mapping, source: str = "<model>") -> RotorModel:
         unbalance_entries = _array_of_tables(document, "unbalance")
         joint_entries = _array_of_tables(document, "joint")
         blade_row_entries = _array_of_tables(document, "blade_row")
+        touchdown_entries = _array_of_tables(document, "touchdown_bearing")
     shaft = _parse_sections(shaft_entries, materials, source, "shaft")
     disks = _parse_disks(disk_entries, materials, source)
     bearings = _parse_bearings(bearing_entries, source)
@@ -237,6 +266,9 @@ def model_from_dict(document: Mapping, source: str = "<model>") -> RotorModel:
     turbo = _parse_turbo(document, materials, source)
     joints = _parse_joints(joint_entries, source)
     blade_rows = _parse_blade_rows(blade_row_entries, materials, source)
+    touchdown_bearings = _parse_touchdown_bearings(touchdown_entries, source)
+    with _where(f"{source}: [rotor]"):
+        gravity = check_gravity(rotor.get("gravity", (0.0, 0.0, 0.0)))
     with _where(source):
         return RotorModel(
             name=str(rotor.get("name", Path(source).stem)),
@@ -249,6 +281,8 @@ def model_from_dict(document: Mapping, source: str = "<model>") -> RotorModel:
             turbo=turbo,
             joints=joints,
             blade_rows=blade_rows,
+            touchdown_bearings=touchdown_bearings,
+            gravity=gravity,
         )
 
 

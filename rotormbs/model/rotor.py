@@ -7,13 +7,16 @@ from dataclasses import dataclass, field, replace
 
 from ..errors import ModelError
 from .items import Bearing, Disk, Material, ShaftSection, Unbalance
+from .touchdown import TouchdownBearing, check_gravity
 from .turbo import BladeRow, BoltedJoint, TurboBody
 
 
 @dataclass(frozen=True)
 class RotorModel:
     """A whole rotor: beam sections from z = 0, rigid disks, bearings and unbalances;
-    optionally a turbo body joined to the shaft by bolted joints and carrying blade rows."""
+    optionally a turbo body joined to the shaft by bolted joints and carrying blade rows;
+    touchdown bearings (open in normal operation: the linear model leaves them out) and
+    gravity (m/s^2, model axes; the multibody model applies it, the linear one does not)."""
 
     name: str
     shaft: tuple[ShaftSection, ...]
@@ -25,10 +28,14 @@ class RotorModel:
     turbo: TurboBody | None = None
     joints: tuple[BoltedJoint, ...] = ()
     blade_rows: tuple[BladeRow, ...] = ()
+    touchdown_bearings: tuple[TouchdownBearing, ...] = ()
+    gravity: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
     def __post_init__(self):
         if not self.shaft:
             raise ModelError("shaft: at least one section is expected, got none")
+        object.__setattr__(self, "gravity", check_gravity(self.gravity))
+        self._check_touchdown_bearings()
         for kind, items in (("disk", self.disks), ("bearing", self.bearings),
                             ("unbalance", self.unbalances)):
             for number, item in enumerate(items, start=1):
@@ -53,6 +60,25 @@ class RotorModel:
                     f"{item}: root_radius {row.root_radius:g} m is inside the turbo "
                     f"(outer radius {hub:g} m at {row.position:g} m)"
                 )
+
+    def _check_touchdown_bearings(self) -> None:
+        gaps = [(b.name or f"bearing {k}", b.amb.gap)
+                for k, b in enumerate(self.bearings, start=1) if b.amb is not None]
+        for number, item in enumerate(self.touchdown_bearings, start=1):
+            label = f"touchdown bearing {number}"
+            if item.body == "shaft":
+                self._check_on_shaft(label, item.position)
+            elif self.turbo is not None and item.body == self.turbo.name:
+                self.turbo.check_on_body(label, item.position)
+            else:
+                raise ModelError(f"{label}: body must be one of {', '.join(self.body_names)}"
+                                 f", got {item.body!r}")
+            for name, gap in gaps:
+                if item.radial_clearance >= gap:
+                    raise ModelError(
+                        f"{label}: radial_clearance {item.radial_clearance:g} m must be "
+                        f"smaller than the air gap {gap:g} m of {name}, or the rotor lands "
+                        "on the magnet")
 
     def _check_on_shaft(self, item: str, position: float) -> None:
         length = self.length

@@ -158,6 +158,9 @@ class BladeRow:
         Angle of the first blade from +x towards +y (deg).
     name
         Label; default ``"blade row N"``.
+    casing_radius
+        Inner radius of the casing (stator) around the row (m), beyond the blade tips;
+        ``None`` if not given. The tip clearance of a rotor drop is measured against it.
     """
 
     position: float
@@ -171,6 +174,7 @@ class BladeRow:
     elements: int = 3
     first_angle_deg: float = 0.0
     name: str = ""
+    casing_radius: float | None = None
 
     def __post_init__(self):
         _number("position", self.position, "m")
@@ -187,6 +191,11 @@ class BladeRow:
                 raise ModelError(
                     f"groups {self.groups} must divide blades {self.blades}"
                 )
+        if self.casing_radius is not None:
+            _positive("casing_radius", self.casing_radius, "m")
+            if self.casing_radius <= self.tip_radius:
+                raise ModelError(f"casing_radius {self.casing_radius:g} m must exceed the "
+                                 f"blade tip radius {self.tip_radius:g} m")
 
     @property
     def tip_radius(self) -> float:
