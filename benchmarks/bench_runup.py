@@ -9,7 +9,8 @@ through the first critical speeds), the Jeffcott rotor, and the pump rotor
 the same time span with the same step (1/40 revolution at top speed); ROSS gets the
 unbalance as an applied rotating force (with the angular-acceleration term), rotormbs has
 it as an eccentric mass. Prints steps/s, real-time factor (simulated / wall time), their
-ratio, and both peak orbit radii at the unbalance station. Nothing is asserted.
+ratio, both peak orbit radii at the unbalance station, and Newton's iterations and
+Jacobians per step (the run-ups' settings of ``rotormbs.mbs.settings``). Nothing is asserted.
 """
 
 from __future__ import annotations
@@ -79,6 +80,8 @@ def main() -> None:
               f"{rate:9.0f} steps/s, real-time factor {args.duration / result.wall_time:.3f}, "
               f"peak orbit {np.max(result.orbit_radius[:, k]):.3e} m"
               + ("" if result.complete else f"  (INCOMPLETE: {result.message})"))
+        print(f"    Newton iterations per step {result.newton_iterations_per_step:.2f}, "
+              f"Jacobians per step {result.jacobians_per_step:.2f}")
         if ross_python:
             ross = ross_time_response(ross_python, model, profile, args.duration, step)
             if ross:
@@ -110,6 +113,8 @@ def pump_run(duration: float) -> None:
           f"steps, {rate:7.1f} steps/s, real-time factor {duration / result.wall_time:.4f}, "
           f"peak orbit {peak:.3e} m" + ("" if result.complete else
                                          f"  (INCOMPLETE: {result.message})"))
+    print(f"    Newton iterations per step {result.newton_iterations_per_step:.2f}, "
+          f"Jacobians per step {result.jacobians_per_step:.2f}")
     print("  ROSS: no side-by-side run (no turbo joint, blade rows or filtered AMBs there)")
 
 

@@ -258,6 +258,7 @@ def simulate_runup(
         duration, settings.step, spectral_radius=settings.spectral_radius,
         relative_tolerance=tolerance, absolute_tolerance=settings.absolute_tolerance,
         modified_newton=modified, sparse_solver=settings.sparse_solver,
+        jacobian_shortcuts=settings.jacobian_shortcuts,
         solution_file=solution_file,
         solution_period=max(settings.step, duration / 2000.0))
 
@@ -291,7 +292,8 @@ def kicked_transient(model: RotorModel, speed: float, pulse: LateralPulse, durat
     (:data:`~rotormbs.mbs.settings.IDENTIFICATION_SPECTRAL_RADIUS`): the transient's modal
     damping is what it is for."""
     profile = SpeedProfile(kind="ramp", final_speed=speed, start_speed=speed, ramp_time=1e-9)
-    settings = IntegratorSettings(step=step, spectral_radius=IDENTIFICATION_SPECTRAL_RADIUS)
+    settings = IntegratorSettings(step=step, spectral_radius=IDENTIFICATION_SPECTRAL_RADIUS,
+                                  jacobian_shortcuts=False)
     return simulate_runup(model, profile, duration, settings, progress=progress, pulse=pulse,
                           options=options)
 

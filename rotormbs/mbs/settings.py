@@ -108,6 +108,23 @@ class IntegratorSettings:
         Keep the Jacobian while Newton converges (True) or update it every iteration.
     sparse_solver
         Sparse (Eigen) or dense linear solver.
+    jacobian_shortcuts
+        The sparse pattern analysed once and the connectors' Jacobians without the
+        derivative of their marker Jacobians (:func:`simulation_settings`); the run-ups'
+        default, which changes no result (below), while the validation's transients keep
+        Exudyn's defaults.
+
+    Measured (Exudyn 1.13.6, CPU time, one process, run-ups' spectral radius 0.5): the
+    pump from 30,000 to 36,000 rpm in 0.02 s (500 steps of 40 us, full Newton at 1e-8)
+    took 27.0 s with the shortcuts and 28.9 s without, with the same peak orbit
+    (9.39109e-6 m) and blade-tip deflection (1.84596e-6 m), and a reference at Newton's
+    tolerance 1e-10 the same to 1e-5; the Friswell run-up (0 to 4000 rpm in 3 s, 8000
+    steps, modified Newton at 1e-6) 8.2 s against 8.6-8.9 s, peak orbit equal to 1e-6.
+    Not taken: modified Newton with a Jacobian every step on the pump
+    (``modifiedNewtonJacUpdatePerStep``) was 1.6-1.9 times faster, but its blade-tip
+    peak came out 0.8 % above full Newton's at the same step whatever the relative (1e-8
+    to 1e-10) and absolute (1e-4 to 1e-7) tolerance, so it does not converge to the same
+    solution; on the Friswell run-up it was 1.15 times faster, peak orbit 1.6e-4 off.
     """
 
     step: float
@@ -116,6 +133,7 @@ class IntegratorSettings:
     absolute_tolerance: float = 1e-4
     modified_newton: bool | None = None
     sparse_solver: bool = True
+    jacobian_shortcuts: bool = True
 
     def __post_init__(self):
         if not self.step > 0:
@@ -148,6 +166,7 @@ def simulation_settings(
     modified_newton: bool = True,
     sparse_solver: bool = True,
     sensor_period: float | None = None,
+    jacobian_shortcuts: bool = False,
     solution_file: str | None = None,
     solution_period: float | None = None,
     verbose: int = 0,
@@ -168,6 +187,11 @@ def simulation_settings(
         Exudyn's sparse (Eigen) linear solver; False keeps its dense default.
     sensor_period
         Sampling period (s) of sensors with internal storage; default: every step.
+    jacobian_shortcuts
+        ``linearSolver.reuseAnalyzedPattern`` (the sparse matrix's pattern analysed once)
+        and no ``jacobianConnectorDerivative`` (the connectors' Jacobians without the
+        derivative of their marker Jacobians times the force); Newton converges to the
+        same solution (:class:`IntegratorSettings`).
     solution_file
         Path of a binary solution file (positions only: the replay needs no more, and the
         pump's 1.5 s run-up file was 117 MB with velocities and accelerations); None: none.
@@ -192,6 +216,9 @@ def simulation_settings(
     integration.generalizedAlpha.spectralRadius = float(spectral_radius)
     if sparse_solver:
         settings.linearSolver.solverType = exu.LinearSolverType.EigenSparse
+    if jacobian_shortcuts:
+        settings.linearSolver.reuseAnalyzedPattern = True
+        integration.newton.numericalDifferentiation.jacobianConnectorDerivative = False
     settings.solution.sensors.writePeriod = float(step if sensor_period is None
                                                   else sensor_period)
     settings.solution.file.write = solution_file is not None

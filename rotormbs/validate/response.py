@@ -135,7 +135,8 @@ def runup_peak_check(model: RotorModel, sweep_rate: float = 1e-3, tolerance: flo
                                ramp_time=duration)
         result = simulate_runup(model, profile, duration,
                                 IntegratorSettings(step=2 * math.pi / stop / 60,
-                                                   spectral_radius=identification),
+                                                   spectral_radius=identification,
+                                                   jacobian_shortcuts=False),
                                 progress=progress, stations=(station,), options=options)
         _require_complete(result, f"run-up at sweep rate {rate:.1e}")
         k = int(np.argmin(np.abs(result.stations - station)))
