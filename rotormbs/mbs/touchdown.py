@@ -39,7 +39,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["TouchdownHandles", "add_touchdown_bearing", "contact_law", "contact_step"]
+__all__ = ["TouchdownHandles", "add_touchdown_bearing", "contact_law", "contact_step",
+           "restitution"]
 
 #: Mass (kg) and inertia (kg m^2) of the sleeve node that carries the journal's motion.
 _SLEEVE_MASS, _SLEEVE_INERTIA = 1e-6, 1e-10
@@ -169,6 +170,27 @@ def _jacobian(item, q, q_t, f_q: float, f_v: float) -> np.ndarray:
     jac[7, 7] += f_q * item.housing_stiffness + f_v * item.housing_damping
     jac[8, 8] += f_v * item.race_drag
     return jac
+
+
+def restitution(contact_damping: float, impact_velocity: float) -> float:
+    r"""Coefficient of restitution of the Hunt-Crossley law for an impact at
+    ``impact_velocity`` (m/s) with damping factor ``contact_damping`` :math:`\chi` (s/m).
+
+    A mass on the contact, :math:`m\ddot\delta = -k\delta^n(1 + \chi\dot\delta)`, gives
+    with :math:`u = \dot\delta`: :math:`m\,u\,du/(1 + \chi u) = -k\delta^n d\delta`; from
+    :math:`\delta = 0` back to :math:`\delta = 0` the right side integrates to zero, so
+    :math:`G(v_0) = G(-e v_0)` with :math:`G(u) = \chi u - \ln(1 + \chi u)`: e depends on
+    :math:`\chi v_0` only, not on the mass, k or n (Hunt & Crossley 1975; the exact
+    form of their small-damping result :math:`e \approx 1 - \tfrac23\chi v_0`).
+    """
+    from scipy.optimize import brentq
+
+    x = contact_damping * impact_velocity
+    if x <= 0.0:
+        return 1.0
+    target = x - math.log1p(x)
+    return brentq(lambda e: -e * x - math.log1p(-e * x) - target, 0.0,
+                  min(1.0, (1.0 - 1e-15) / x), xtol=1e-15)
 
 
 def contact_step(item, mass: float, load: float) -> float:
