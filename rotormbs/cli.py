@@ -23,7 +23,7 @@ EXIT_INCOMPLETE = 1  # a long run stopped early; its files cover what was comput
 #: ``positional=(name, help)`` given) and ``--out`` (optional with ``out_required=False``),
 #: and ``handler(args)`` returns the list of files it wrote.
 COMMAND_MODULES: tuple[str, ...] = ("modal", "campbell", "frf", "unbalance", "runup",
-                                    "export", "modaltest", "validate", "couple", "verify",
+                                    "drop", "export", "modaltest", "validate", "couple", "verify",
                                     "report")
 
 

@@ -1,0 +1,248 @@
+r"""Rotor-drop results on disk: drop.npz, drop.csv, drop.json and two plots.
+
+:func:`run_drop_to_folder` runs :func:`~rotormbs.mbs.drop.simulate_drop` and writes, each
+file atomically (:mod:`rotormbs.export`: a temporary name renamed once complete):
+
+- ``drop.npz`` and ``drop.csv`` (:func:`drop_arrays`): time, rotor speed and, per
+  touchdown bearing, the journal orbit, contact force, penetration, friction torque on the
+  journal and race speed;
+- ``drop.json`` (:func:`drop_summary`): first contact, peak contact force, largest
+  penetration, spin-down, energy dissipated by contact damping and by friction, and the
+  whirl over time windows (:func:`classify_whirl`);
+- ``orbit.png`` and ``contact_force.png`` (:mod:`rotormbs.plot_drop`).
+
+Whirl. Over each window the journal centre relative to the clearance's centre,
+:math:`z = x + i y` (mean removed, Hann window), has its dominant frequency from the
+largest FFT bin (refined by a parabola through the bin and its neighbours): positive is a
+forward whirl (with the rotor's spin, about +z), negative a backward whirl. The label is
+``free`` without contact in the window, ``bouncing`` with contact in less than half of its
+samples, else ``forward whirl`` or ``backward whirl`` by the sign of that frequency.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .drop import AmbFailure, DropResult
+
+__all__ = ["WHIRL_LABELS", "WHIRL_WINDOWS", "classify_whirl", "drop_arrays", "drop_summary",
+           "first_contact_time", "run_drop_to_folder", "whirl_frequency", "write_drop"]
+
+#: Number of time windows of the whirl classification over the run.
+WHIRL_WINDOWS = 10
+
+#: The labels of :func:`classify_whirl`.
+WHIRL_LABELS = ("free", "bouncing", "forward whirl", "backward whirl")
+
+
+def whirl_frequency(time, xy) -> tuple[float, float]:
+    """Dominant whirl frequency (Hz) of the orbit ``xy`` (n, 2; m) sampled at ``time``
+    (s, evenly spaced): positive forward (counter-clockwise about +z), negative backward;
+    and the forward share of that whirl, :math:`|Z(+f)| / (|Z(+f)| + |Z(-f)|)` (1 a
+    forward circle, 0 a backward one, 0.5 a motion along a line, whose sign says
+    nothing). (0, 0.5) for fewer than 4 samples or an orbit without motion."""
+    time, xy = np.asarray(time, float), np.asarray(xy, float)
+    n = len(time)
+    if n < 4:
+        return 0.0, 0.5
+    z = xy[:, 0] + 1j * xy[:, 1]
+    z = (z - z.mean()) * np.hanning(n)
+    spectrum = np.abs(np.fft.fft(z))
+    spectrum[0] = 0.0
+    if not np.any(spectrum > 0.0):
+        return 0.0, 0.5
+    k = int(np.argmax(spectrum))
+    left, middle, right = spectrum[k - 1], spectrum[k], spectrum[(k + 1) % n]
+    curvature = left - 2.0 * middle + right
+    shift = 0.5 * (left - right) / curvature if curvature < 0.0 else 0.0
+    spacing = (time[-1] - time[0]) / (n - 1)
+    frequency = float(np.fft.fftfreq(n, spacing)[k] + shift / (n * spacing))
+    mirror = spectrum[-k % n]
+    forward = middle if frequency >= 0.0 else mirror
+    return frequency, float(forward / (middle + mirror))
+
+
+def classify_whirl(time, xy, in_contact, windows: int = WHIRL_WINDOWS) -> list[dict]:
+    """The whirl of one journal orbit ``xy`` (n, 2; m) over ``windows`` equal time windows:
+    per window its start and end (s), the share of samples in contact (``in_contact``,
+    n booleans), the dominant whirl frequency (Hz) and its forward share
+    (:func:`whirl_frequency`), the frequency resolution (Hz, the FFT's bin spacing) and the
+    label (module docstring)."""
+    time, in_contact = np.asarray(time, float), np.asarray(in_contact, bool)
+    out = []
+    for part in np.array_split(np.arange(len(time)), windows):
+        if not len(part):
+            continue
+        share = float(np.mean(in_contact[part]))
+        frequency, forward = whirl_frequency(time[part], np.asarray(xy)[part])
+        if share == 0.0:
+            label = "free"
+        elif share < 0.5:
+            label = "bouncing"
+        else:
+            label = "forward whirl" if frequency >= 0.0 else "backward whirl"
+        out.append({"start_s": float(time[part[0]]), "end_s": float(time[part[-1]]),
+                    "contact_fraction": share, "whirl_frequency_hz": frequency,
+                    "forward_share": forward,
+                    "frequency_resolution_hz": _resolution(time[part]), "label": label})
+    return out
+
+
+def _resolution(time) -> float | None:
+    """FFT bin spacing (Hz) of evenly spaced samples at ``time`` (s)."""
+    if len(time) < 2 or time[-1] <= time[0]:
+        return None
+    return float((len(time) - 1) / (len(time) * (time[-1] - time[0])))
+
+
+def first_contact_time(time, penetration) -> float | None:
+    """Time (s) where ``penetration`` (m) first turns positive, linear between the samples
+    either side; None if it never does."""
+    inside = np.nonzero(np.asarray(penetration) > 0.0)[0]
+    if not len(inside):
+        return None
+    i = int(inside[0])
+    if i == 0:
+        return float(time[0])
+    before, after = penetration[i - 1], penetration[i]
+    return float(time[i - 1] - before * (time[i] - time[i - 1]) / (after - before))
+
+
+def drop_arrays(result: DropResult) -> dict[str, np.ndarray]:
+    """The arrays of ``drop.npz``, SI units in the key names; per touchdown bearing one
+    column (n, n_bearings) in the order of ``touchdown_labels``."""
+
+    def columns(values):
+        return np.column_stack(values) if values else np.zeros((len(result.time), 0))
+
+    series = result.touchdown
+    return {
+        "time_s": result.time, "speed_rad_s": result.speed,
+        "touchdown_labels": np.array([s.label for s in series], dtype=str),
+        "journal_x_m": columns([s.journal_xy[:, 0] for s in series]),
+        "journal_y_m": columns([s.journal_xy[:, 1] for s in series]),
+        "contact_force_N": columns([s.law["normal_force_N"] for s in series]),
+        "penetration_m": columns([s.law["penetration_m"] for s in series]),
+        "friction_torque_N_m": columns([s.law["journal_torque_N_m"] for s in series]),
+        "race_speed_rad_s": columns([s.race_speed for s in series]),
+    }
+
+
+#: drop.npz key -> drop.csv column name (with the bearing's label).
+_CSV_COLUMNS = (("journal_x_m", "x_{}_m"), ("journal_y_m", "y_{}_m"),
+                ("contact_force_N", "contact_force_{}_N"), ("penetration_m", "penetration_{}_m"),
+                ("friction_torque_N_m", "friction_torque_{}_N_m"),
+                ("race_speed_rad_s", "race_speed_{}_rad_s"))
+
+
+def _spin_down(result: DropResult) -> dict:
+    speed, time = result.speed, result.time
+    initial = result.initial_speed
+    half = None
+    after = np.nonzero((time >= result.failure.time) & (speed <= 0.5 * initial))[0]
+    if initial > 0.0 and len(after):
+        half = float(time[after[0]] - result.failure.time)
+    end = float(speed[-1]) if len(speed) else initial
+    return {"initial_speed_rad_s": initial, "end_speed_rad_s": end,
+            "end_speed_rpm": end * 30.0 / math.pi,
+            "time_to_half_speed_s": half}
+
+
+def drop_summary(result: DropResult, windows: int = WHIRL_WINDOWS) -> dict:
+    """The content of ``drop.json`` (module docstring); times from the start of the run,
+    the time to half speed from the failure."""
+    t = result.time
+    bearings, firsts = [], []
+    for s in result.touchdown:
+        force, penetration = s.law["normal_force_N"], s.law["penetration_m"]
+        first = first_contact_time(t, penetration) if len(t) else None
+        if first is not None:
+            firsts.append(first)
+        damping = float(np.trapezoid(s.law["damping_power_W"], t)) if len(t) > 1 else 0.0
+        friction = float(np.trapezoid(s.law["friction_power_W"], t)) if len(t) > 1 else 0.0
+        bearings.append({
+            "label": s.label, "position_m": float(s.item.position),
+            "radial_clearance_m": float(s.item.radial_clearance),
+            "first_contact_time_s": first,
+            "peak_contact_force_N": float(force.max()) if len(t) else 0.0,
+            "largest_penetration_m": float(penetration.max()) if len(t) else None,
+            "damping_energy_J": damping, "friction_energy_J": friction,
+            "whirl": classify_whirl(t, s.journal_xy - s.race_xy, force > 0.0, windows)})
+    run = result.runup
+    return {
+        "model": run.model_name,
+        "failure": {"time_s": result.failure.time,
+                    "coil_time_constant_s": result.failure.coil_time_constant,
+                    "drive": "off" if result.failure.drive_off else "on"},
+        "end_time_s": run.end_time, "step_s": run.step, "steps": run.steps,
+        "wall_time_s": run.wall_time, "complete": run.complete, "message": run.message,
+        "first_contact_time_s": min(firsts) if firsts else None,
+        "largest_penetration_m": max((b["largest_penetration_m"] for b in bearings
+                                      if b["largest_penetration_m"] is not None), default=None),
+        "spin_down": _spin_down(result),
+        "damping_energy_J": sum(b["damping_energy_J"] for b in bearings),
+        "friction_energy_J": sum(b["friction_energy_J"] for b in bearings),
+        "whirl_windows": windows,
+        "touchdown_bearings": bearings,
+    }
+
+
+def write_drop(result: DropResult, out_dir) -> list:
+    """Write drop.npz, drop.csv, drop.json, orbit.png and contact_force.png into
+    ``out_dir``, each atomically; returns the paths written."""
+    from pathlib import Path
+
+    from ..export import write_atomic, write_json
+    from ..plot_drop import plot_contact_force, plot_orbits
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    arrays = drop_arrays(result)
+
+    def save_npz(path):
+        with open(path, "wb") as handle:
+            np.savez_compressed(handle, **arrays)
+
+    written = [write_atomic(out / "drop.npz", save_npz)]
+    labels = [str(label).replace(",", ";").replace(" ", "_")
+              for label in arrays["touchdown_labels"]]
+    header = ["time_s", "speed_rad_s"]
+    blocks = [arrays["time_s"][:, None], arrays["speed_rad_s"][:, None]]
+    for key, name in _CSV_COLUMNS:
+        header += [name.format(label) for label in labels]
+        blocks.append(arrays[key])
+    table = np.hstack(blocks)
+
+    def save_csv(path):
+        np.savetxt(path, table, delimiter=",", header=",".join(header), comments="",
+                   fmt="%.9g")
+
+    written.append(write_atomic(out / "drop.csv", save_csv))
+    written.append(write_json(out / "drop.json", drop_summary(result)))
+    if len(result.time) > 1:
+        written.append(plot_orbits(result, out / "orbit.png"))
+        written.append(plot_contact_force(result, out / "contact_force.png"))
+    return written
+
+
+def run_drop_to_folder(model, speed: float, duration: float, out_dir, *,
+                       failure: AmbFailure | None = None, step: float | None = None,
+                       progress: bool = True) -> tuple[DropResult, list]:
+    """Drop ``model`` from ``speed`` (rad/s) for ``duration`` (s) with the magnetic
+    bearings failing as ``failure`` says (default: at t = 0, at once;
+    :func:`~rotormbs.mbs.drop.simulate_drop`, step ``step`` s or its step rule) and write
+    :func:`write_drop`'s files into ``out_dir``, also when the run ended early
+    (``result.runup.complete`` says so). Progress on stderr unless ``progress`` is false.
+    Returns the result and the files written."""
+    import sys
+
+    from .drop import simulate_drop
+
+    result = simulate_drop(model, speed, duration, failure or AmbFailure(), step=step,
+                           progress=progress)
+    if progress:
+        print("rotormbs drop: writing drop.npz, drop.csv, drop.json, orbit.png and "
+              "contact_force.png", file=sys.stderr, flush=True)
+    return result, write_drop(result, out_dir)

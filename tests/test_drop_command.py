@@ -1,0 +1,150 @@
+"""``rotormbs drop``: the files it writes, first contact of the free fall against
+sqrt(2c/g) (tolerance 1 %; the setup of tests/test_touchdown_physics.py: magnetic bearings
+off at t = 0, rotor at rest, drive released), the whirl classification on synthetic orbits,
+and its bad-input lines word for word."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from rotormbs.cli import main
+from rotormbs.mbs.drop_output import classify_whirl, first_contact_time, whirl_frequency
+
+DATA = Path(__file__).parent / "data"
+DROP_MODEL = str(DATA / "drop_rotor.toml")
+FRISWELL = str(Path(__file__).resolve().parents[1] / "models" / "friswell_5_9_1.toml")
+FILES = ("drop.npz", "drop.csv", "drop.json", "orbit.png", "contact_force.png")
+
+
+def cli(capsys, args):
+    try:
+        code = main(args)
+    except SystemExit as done:
+        code = done.code
+    captured = capsys.readouterr()
+    return code, captured.out, captured.err
+
+
+@pytest.fixture(scope="module")
+def free_fall(tmp_path_factory):
+    out = tmp_path_factory.mktemp("drop")
+    code = main(["drop", DROP_MODEL, "--at-rpm", "0", "--fail-at", "0", "--duration", "0.02",
+                 "--step", "2e-5", "--quiet", "--out", str(out)])
+    return code, out
+
+
+@pytest.mark.exudyn
+def test_drop_writes_every_file(free_fall):
+    code, out = free_fall
+    assert code == 0
+    for name in FILES:
+        assert (out / name).stat().st_size > 0
+    assert not [p for p in out.iterdir() if p.name.startswith(".")]
+    arrays = np.load(out / "drop.npz")
+    assert list(arrays["touchdown_labels"]) == ["TDB A", "TDB B"]
+    n = len(arrays["time_s"])
+    for key in ("journal_x_m", "journal_y_m", "contact_force_N", "penetration_m",
+                "friction_torque_N_m", "race_speed_rad_s"):
+        assert arrays[key].shape == (n, 2)
+    header = (out / "drop.csv").read_text().splitlines()[0].split(",")
+    assert header[:4] == ["time_s", "speed_rad_s", "x_TDB_A_m", "x_TDB_B_m"]
+    assert "race_speed_TDB_B_rad_s" in header and len(header) == 14
+
+
+@pytest.mark.exudyn
+def test_first_contact_of_the_free_fall(free_fall):
+    _, out = free_fall
+    summary = json.loads((out / "drop.json").read_text())
+    expected = np.sqrt(2 * 1e-3 / 9.81)
+    assert summary["first_contact_time_s"] == pytest.approx(expected, rel=0.01)
+    assert summary["complete"] is True
+    assert summary["spin_down"]["time_to_half_speed_s"] is None
+    for bearing in summary["touchdown_bearings"]:
+        assert bearing["first_contact_time_s"] == pytest.approx(expected, rel=0.01)
+        assert bearing["peak_contact_force_N"] > 0
+        assert [w["label"] for w in bearing["whirl"]][:7] == ["free"] * 7
+    assert summary["damping_energy_J"] > 0 and summary["largest_penetration_m"] > 0
+
+
+def circle(time, frequency_hz, radius=1e-3):
+    phase = 2 * np.pi * frequency_hz * time
+    return radius * np.column_stack([np.cos(phase), np.sin(phase)])
+
+
+def test_whirl_of_forward_and_backward_circles():
+    t = np.arange(0.0, 0.4, 1e-4)
+    xy = np.where((t < 0.2)[:, None], circle(t, 50.0), circle(t, -30.0))
+    contact = np.ones(len(t), bool)
+    windows = classify_whirl(t, xy, contact, windows=4)
+    assert [w["label"] for w in windows] == ["forward whirl"] * 2 + ["backward whirl"] * 2
+    frequencies = [w["whirl_frequency_hz"] for w in windows]
+    assert frequencies == pytest.approx([50.0, 50.0, -30.0, -30.0], rel=1e-3)
+    assert [w["forward_share"] > 0.99 for w in windows] == [True, True, False, False]
+
+
+def test_whirl_labels_by_contact_share():
+    t = np.arange(0.0, 0.3, 1e-4)
+    xy = circle(t, -40.0)
+    contact = np.zeros(len(t), bool)
+    contact[1000:1300] = True  # 30 % of the second window
+    contact[2000:3000] = True
+    labels = [w["label"] for w in classify_whirl(t, xy, contact, windows=3)]
+    assert labels == ["free", "bouncing", "backward whirl"]
+
+
+def test_whirl_frequency_between_bins_and_first_contact_interpolated():
+    t = np.arange(0.0, 0.1, 1e-4)  # bins of 10 Hz
+    assert whirl_frequency(t, circle(t, 123.0))[0] == pytest.approx(123.0, abs=1.0)
+    assert first_contact_time(np.array([0.0, 1.0, 2.0]), np.array([-3.0, -1.0, 1.0])) == 1.5
+    assert first_contact_time(t[:3], np.array([-1.0, -1.0, -1.0])) is None
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--at-rpm", "-5"], "--at-rpm: speeds must not be negative, got -5 rpm"),
+    (["--at-rpm", "fast"], "--at-rpm: expected one speed >= 0 rpm, got 'fast'"),
+    (["--at-rpm", "0", "--duration", "0"], "--duration: expected a positive number, got '0'"),
+    (["--at-rpm", "0", "--fail-at", "-1"],
+     "--fail-at: expected a number >= 0 (e.g. 0.01), got '-1'"),
+    (["--at-rpm", "0", "--fail-at", "0.05"],
+     "--fail-at: expected a time below --duration 0.02 s, got 0.05 s"),
+    (["--at-rpm", "0", "--coil-time-constant", "soon"],
+     "--coil-time-constant: expected a number >= 0 (e.g. 0.002), got 'soon'"),
+    (["--at-rpm", "0", "--step", "-1e-5"], "--step: expected a positive number, got '-1e-5'"),
+])
+def test_bad_input(tmp_path, capsys, args, message):
+    base = ["drop", DROP_MODEL, "--duration", "0.02", "--out", str(tmp_path / "out")]
+    code, _, err = cli(capsys, base + args)
+    assert code == 2
+    assert err == f"rotormbs drop: error: {message}\n"
+
+
+def test_model_without_touchdown_bearings(tmp_path, capsys):
+    code, _, err = cli(capsys, ["drop", FRISWELL, "--at-rpm", "3000", "--duration", "0.01",
+                                "--out", str(tmp_path)])
+    assert code == 2
+    assert err == (f"rotormbs drop: error: {FRISWELL}: a drop needs at least one "
+                   "[[touchdown_bearing]], the model has none\n")
+
+
+@pytest.mark.exudyn
+def test_a_run_that_ends_early_exits_1_with_its_files(tmp_path, capsys, monkeypatch):
+    from dataclasses import replace
+
+    import rotormbs.mbs.drop as drop
+
+    real = drop.simulate_runup
+
+    def stops_halfway(model, profile, duration, *args, **kwargs):
+        result = real(model, profile, duration / 2, *args, **kwargs)
+        return replace(result, complete=False, message="solver stopped before the end time")
+
+    monkeypatch.setattr(drop, "simulate_runup", stops_halfway)
+    code, out, err = cli(capsys, ["drop", DROP_MODEL, "--at-rpm", "0", "--duration", "0.004",
+                                  "--step", "2e-5", "--quiet", "--out", str(tmp_path)])
+    assert code == 1
+    assert err == ("rotormbs drop: error: drop ended early (solver stopped before the end "
+                   "time); the files in the output folder cover the time computed so far\n")
+    assert out.count("wrote ") == len(FILES)
+    assert json.loads((tmp_path / "drop.json").read_text())["complete"] is False
