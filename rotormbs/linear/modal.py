@@ -34,6 +34,16 @@ UNSTABLE_LOG_DECREMENT = -1e-6
 #: filter at 3000 rpm).
 OVERDAMPED_RATIO = 1e-2
 
+#: Largest first-order system (states) that :class:`EigenSolver` ``"auto"`` solves with
+#: dense LAPACK. On uniform shafts with two bearings (6 modes, 50 speeds, one BLAS thread)
+#: the sparse shift-invert overtakes the dense path at about 68 DOF (136 states); the limit
+#: is set at 180 DOF (360 states), above the largest shipped model (the AMB rotor, 348
+#: states), because the two paths differ there by up to 2e-5 in the upper modes (dense
+#: ``geev`` loses relative accuracy on modes far below the largest root), more than the
+#: 1e-8 within which its published results are kept. Measurement:
+#: ``benchmarks/bench_eigen_crossover.py``.
+DENSE_STATE_LIMIT = 360
+
 
 @dataclass(frozen=True)
 class EigenSolver:
@@ -42,10 +52,12 @@ class EigenSolver:
     Parameters
     ----------
     method
-        ``"auto"`` (dense up to ``dense_limit`` first-order states, sparse above),
-        ``"dense"`` or ``"sparse"``.
+        ``"auto"`` (dense up to ``dense_limit`` first-order states, or when the wanted
+        modes are a large part of the spectrum; sparse otherwise), ``"dense"`` or
+        ``"sparse"``.
     dense_limit
-        Largest first-order system solved densely by ``"auto"``.
+        Largest first-order system solved densely by ``"auto"`` (default
+        :data:`DENSE_STATE_LIMIT`).
     shift_rad_s
         Real shift (rad/s) of the sparse shift-invert; slightly negative so that a free-free
         (singular) stiffness can still be factorised.
@@ -54,7 +66,7 @@ class EigenSolver:
     """
 
     method: str = "auto"
-    dense_limit: int = 600
+    dense_limit: int = DENSE_STATE_LIMIT
     shift_rad_s: float = -1.0
     tolerance: float = 1e-12
 
@@ -65,6 +77,7 @@ class EigenSolver:
             )
 
     def use_dense(self, n_states: int, n_wanted: int) -> bool:
+        """True where ``n_states`` first-order states with ``n_wanted`` modes go to LAPACK."""
         if self.method == "dense":
             return True
         if self.method == "sparse":
