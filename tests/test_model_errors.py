@@ -92,7 +92,7 @@ def test_good_model_loads(tmp_path):
          "x.toml: bearing 1: kxx must be a number (in N/m), got 'stiff'"),
         ("[rotor]", "[rotr]",
          "x.toml: unknown key 'rotr'; valid keys: bearing, blade_row, disk, joint, materials, "
-         "rotor, shaft, stability, structure, turbo, unbalance"),
+         "rotor, shaft, stability, structure, touchdown_bearing, turbo, unbalance"),
         ("[[bearing]]\nposition = 0.0", '[[bearing]]\ntype = "fluid"\nposition = 0.0',
          "x.toml: bearing 1: type must be one of spring, amb, rigid, got 'fluid'"),
     ],

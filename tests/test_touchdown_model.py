@@ -31,13 +31,13 @@ def test_drop_rotor_loads():
     assert model.gravity == (0.0, -9.81, 0.0)
     first = model.touchdown_bearings[0]
     assert (first.name, first.body, first.position) == ("TDB A", "shaft", 0.0)
-    assert first.race_radius == pytest.approx(0.0201)
-    assert first.static_penetration(50.0) == pytest.approx((50.0 / 5e9) ** (1 / 1.5))
+    assert first.race_radius == pytest.approx(0.026)
+    assert first.static_penetration(50.0) == pytest.approx((50.0 / 5e8) ** (1 / 1.5))
 
 
 @pytest.mark.parametrize("old, new, message", [
-    ("radial_clearance = 1e-4\n", "radial_clearance = -1e-4\n",
-     "x.toml: touchdown bearing 1: radial_clearance must be positive, got -0.0001 m"),
+    ("radial_clearance = 1e-3\n", "radial_clearance = -1e-3\n",
+     "x.toml: touchdown bearing 1: radial_clearance must be positive, got -0.001 m"),
     ("contact_exponent = 1.5\n", "contact_exponent = 0.5\n",
      "x.toml: touchdown bearing 1: contact_exponent must be between 1 and 3 (1.5 point "
      "contact, 10/9 line contact), got 0.5"),
@@ -52,9 +52,9 @@ def test_drop_rotor_loads():
      "race_drag, race_mass, race_polar_inertia, radial_clearance"),
     ("housing_damping = 200.0\n", "\n",
      "x.toml: touchdown bearing 1: missing field 'housing_damping'"),
-    ("radial_clearance = 1e-4\n", "radial_clearance = 6e-4\n",
-     "x.toml: touchdown bearing 1: radial_clearance 0.0006 m must be smaller than the air "
-     "gap 0.0005 m of AMB A, or the rotor lands on the magnet"),
+    ("radial_clearance = 1e-3\n", "radial_clearance = 3e-3\n",
+     "x.toml: touchdown bearing 1: radial_clearance 0.003 m must be smaller than the air "
+     "gap 0.002 m of AMB A, or the rotor lands on the magnet"),
     ("position = 0.0\nradial", "position = 0.4\nradial",
      "x.toml: touchdown bearing 1: position 0.4 m is off the shaft (0 to 0.3 m)"),
     ("position = 0.0\nradial", "position = \"turbo@0.1\"\nradial",
@@ -62,9 +62,9 @@ def test_drop_rotor_loads():
     ("position = 0.0\nradial", "position = \"@0.1\"\nradial",
      "x.toml: touchdown bearing 1: position must be a number (in m) or 'BODY@POS' (e.g. "
      "'turbo@0.34'), got '@0.1'"),
-    ("journal_radius = 0.02\n", "journal_radius = 5e-5\n",
-     "x.toml: touchdown bearing 1: radial_clearance 0.0001 m must be smaller than "
-     "journal_radius 5e-05 m"),
+    ("journal_radius = 0.025\n", "journal_radius = 5e-4\n",
+     "x.toml: touchdown bearing 1: radial_clearance 0.001 m must be smaller than "
+     "journal_radius 0.0005 m"),
     ("gravity = [0.0, -9.81, 0.0]", "gravity = [0.0, -9.81]",
      "x.toml: [rotor]: gravity must be a vector of three numbers [gx, gy, gz] (in m/s^2), "
      "got [0.0, -9.81]"),
