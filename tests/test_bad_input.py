@@ -8,9 +8,10 @@ from pathlib import Path
 
 import pytest
 import scipy.sparse.linalg as spla
+from cli_run import cli
 
 import rotormbs
-from rotormbs.cli import COMMAND_MODULES, main
+from rotormbs.cli import COMMAND_MODULES
 from rotormbs.errors import AnalysisError, ModelError, numerical_failures
 
 MODELS = Path(__file__).resolve().parents[1] / "models"
@@ -44,16 +45,6 @@ position = 1.0
 kxx = 1e6
 kyy = 1e6
 """
-
-
-def cli(capsys, args):
-    """Exit code, stdout and stderr of the command line (argparse's refusals exit)."""
-    try:
-        code = main(args)
-    except SystemExit as done:
-        code = done.code
-    captured = capsys.readouterr()
-    return code, captured.out, captured.err
 
 
 def model_file(tmp_path, text=GOOD, name="x.toml") -> Path:

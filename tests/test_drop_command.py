@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from cli_run import cli
 
 from rotormbs.cli import main
 from rotormbs.mbs.drop_output import classify_whirl, first_contact_time, whirl_frequency
@@ -16,15 +17,6 @@ DATA = Path(__file__).parent / "data"
 DROP_MODEL = str(DATA / "drop_rotor.toml")
 FRISWELL = str(Path(__file__).resolve().parents[1] / "models" / "friswell_5_9_1.toml")
 FILES = ("drop.npz", "drop.csv", "drop.json", "orbit.png", "contact_force.png")
-
-
-def cli(capsys, args):
-    try:
-        code = main(args)
-    except SystemExit as done:
-        code = done.code
-    captured = capsys.readouterr()
-    return code, captured.out, captured.err
 
 
 @pytest.fixture(scope="module")
