@@ -31,8 +31,9 @@ rho_inf  stable at Omega h (rad)               diverged (orbit of mm to m) at Om
 0.9      0.10 (FFRF turbo, 12,000 rpm, 80 us),  0.15 (FFRF turbo, 18,000 rpm, 80 us),
          0.11 (FFRF turbo, 18,000 rpm, 60 us)   0.19 (beam shaft and turbo, 36,000 rpm,
                                                 50 us), 0.23 (every FFRF combination)
-0.5      0.30 (every combination, 36,000 rpm,   0.45 (FFRF shaft: 0.4 mm),
-         80 us)                                  0.60 (beam shaft and turbo; FFRF turbo)
+0.5      0.30 (36,000 rpm, 80 us: beam shaft     0.45 (FFRF shaft: 0.4 mm),
+         and turbo, FFRF shaft, FFRF turbo;      0.60 (beam shaft and turbo; FFRF turbo)
+         both FFRF measured at 0.15 and 0.23)
 ======== ===================================== =========================================
 
 So the run-ups use rho_inf = 0.5, whose limit (0.30) is twice the default step's rotation
