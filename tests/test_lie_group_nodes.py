@@ -132,3 +132,51 @@ def test_bladed_rotor_at_rest_is_the_same_on_both_node_types():
     band = (euler > 2 * np.pi) & (euler < 2 * np.pi * 3000.0)
     assert np.count_nonzero(band) > 20
     np.testing.assert_allclose(lie_group[band], euler[band], rtol=1e-7)
+
+
+def test_balanced_bladed_rotor_started_at_speed_stays_centred_on_lie_group_nodes():
+    """``tests/data/bladed_rotor.toml`` without its unbalance, started at 2000 rad/s on
+    Lie-group nodes: eight blade groups at exact angles add no unbalance, so the rotor must
+    not whirl (:mod:`rotormbs.mbs.start`). Two independent checks:
+
+    - the start accelerations of every blade node are the centripetal acceleration of the
+      rigid rotation, -Omega^2 (x, y, 0), within 1e-3 of Omega^2 r (measured 1.1e-4 with 1,
+      2 and 4 elements per blade element: the steady stretch of the bar formula, which
+      leaves out the load of the stretch itself, is not quite the beams' steady state);
+      Exudyn's own start on these nodes takes the constraints' quadratic velocity term
+      along the rotation vector instead of the rotation;
+    - over 200 steps of 100 us the largest orbit stays below 1e-6 of the linear steady
+      unbalance orbit (measured 2.4e-10 of it; Euler-parameter nodes 8.5e-7; Exudyn's start
+      on Lie-group nodes 4.4e-3, with rho_inf 0.5)."""
+    import exudyn as exu
+
+    from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
+    from rotormbs.mbs.start import start_accelerations
+    from rotormbs.mbs.system import build_multibody
+
+    model = rotormbs.load_model(DATA / "bladed_rotor.toml")
+    balanced = replace(model, unbalances=())
+    speed = 2000.0
+    rotor = build_multibody(balanced, (), LIE_GROUP, initial_speed=speed)
+    rotor.mbs.Assemble()
+    accelerations = start_accelerations(rotor, speed)
+    mbs, checked = rotor.mbs, 0
+    for node in range(mbs.systemData.NumberOfNodes()):
+        if str(mbs.GetNode(node)["nodeType"]) != "RigidBodyRotVecLG":
+            continue
+        x, y, _ = mbs.GetNodeOutput(node, exu.OutputVariableType.Position)
+        if np.hypot(x, y) < 1e-9:
+            continue  # a shaft or turbo node on the axis
+        first = mbs.GetNodeODE2Index(node)
+        centripetal = -speed**2 * np.array([x, y, 0.0])
+        assert np.max(np.abs(accelerations[first:first + 3] - centripetal)) < (
+            1e-3 * speed**2 * np.hypot(x, y))
+        checked += 1
+    assert checked == sum(row.groups * (row.elements * 2 + 1) for row in model.blade_rows)
+
+    profile = SpeedProfile(kind="ramp", final_speed=speed, start_speed=speed, ramp_time=1e-9)
+    result = simulate_runup(balanced, profile, 200 * 1e-4, IntegratorSettings(step=1e-4),
+                            options=LIE_GROUP, progress=False)
+    assert result.complete
+    steady = rotormbs.unbalance_response(model, [speed], model.unbalances[0].position)
+    assert np.max(result.orbit_radius) < 1e-6 * float(steady.major_semi_axis[0])

@@ -58,6 +58,7 @@ from .sleeve import SLEEVE_MASSES, add_sleeve
 from .touchdown import SPEED_BOUND
 
 __all__ = ["ECCENTRICITY_BOUND", "JournalHandles", "add_journal_bearing", "applied_loads",
+           "transfer_modal",
            "bound_check", "film_force", "film_jacobian", "start_at_equilibrium"]
 
 #: Largest eccentricity ratio at which the film law is evaluated (module docstring, "Bounds").
@@ -334,17 +335,28 @@ def _modal_slice(mbs, flexible) -> slice:
     return slice(start, start + np.asarray(flexible.reduced.fem.modeBasis["matrix"]).shape[1])
 
 
+def transfer_modal(source, target, values) -> np.ndarray:
+    """Modal ``values`` (coordinates, velocities or accelerations) of the FFRF body
+    ``source`` as those of ``target``, a body of the same mesh reduced in another build:
+    the two reductions span the same space, but an eigen-solver may return a degenerate
+    pair of modes (x and y bending) turned differently, so the field is projected onto
+    ``target``'s modes with the mass matrix (the values themselves where the bases are
+    equal)."""
+    source_basis = np.asarray(source.reduced.fem.modeBasis["matrix"])
+    basis = np.asarray(target.reduced.fem.modeBasis["matrix"])
+    values = np.asarray(values, dtype=float)
+    if np.array_equal(source_basis, basis):
+        return values.copy()
+    mass = target.reduced.fem.GetMassMatrix()
+    field = source_basis @ values
+    return np.linalg.solve(basis.T @ (mass @ basis), basis.T @ (mass @ field))
+
+
 def _same_deflection(mbs, body, still_body, coordinates) -> None:
     """Carry an FFRF body's modal coordinates (in ``coordinates``) from the body built at
-    rest to the running one: the two reductions span the same space, but an eigen-solver
-    may return a degenerate pair of modes (x and y bending) turned differently, so the
-    deflection field is projected onto the running body's modes with the mass matrix."""
-    still_basis = np.asarray(still_body.reduced.fem.modeBasis["matrix"])
-    basis = np.asarray(body.reduced.fem.modeBasis["matrix"])
-    mass = body.reduced.fem.GetMassMatrix()
+    rest to the running one (:func:`transfer_modal`)."""
     part = _modal_slice(mbs, body)
-    field = still_basis @ coordinates[part]
-    coordinates[part] = np.linalg.solve(basis.T @ (mass @ basis), basis.T @ (mass @ field))
+    coordinates[part] = transfer_modal(still_body, body, coordinates[part])
 
 
 def _hold_deflection_in_space(mbs, flexible, speed: float, coordinates, velocities) -> None:

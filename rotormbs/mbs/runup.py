@@ -33,6 +33,7 @@ from .settings import (
     quiet_allocation_check,
     simulation_settings,
 )
+from .start import set_start_accelerations
 from .system import MultibodyRotor, build_multibody
 
 __all__ = ["LateralPulse", "RunupResult", "kicked_transient", "simulate_runup"]
@@ -279,6 +280,7 @@ def simulate_runup(
     mbs.Assemble()
     if rotor.journals:
         start_at_equilibrium(rotor, speed0)
+    given_start = set_start_accelerations(rotor, speed0)
     tolerance, modified = newton_defaults(model)
     if settings.relative_tolerance is not None:
         tolerance = settings.relative_tolerance
@@ -296,7 +298,8 @@ def simulate_runup(
         sparse_solver=settings.sparse_solver, jacobian_shortcuts=settings.jacobian_shortcuts,
         timers=settings.timers,
         solution_file=solution_file,
-        solution_period=max(settings.step, duration / 2000.0))
+        solution_period=max(settings.step, duration / 2000.0),
+        initial_accelerations=not given_start)
 
     def interrupt(signum, frame):
         stop["requested"] = True

@@ -276,6 +276,7 @@ def simulation_settings(
     solution_period: float | None = None,
     verbose: int = 0,
     timers: bool = False,
+    initial_accelerations: bool = True,
 ):
     """Generalised-alpha ``exudyn.SimulationSettings`` for ``end_time`` s in steps of ``step``.
 
@@ -335,6 +336,11 @@ def simulation_settings(
         ``show.computationTime``, which also prints the timer table at the end of the run,
         but only with ``verbose`` >= 1: at the default 0 the timers run and nothing is
         printed (Exudyn 1.13.6, checked).
+    initial_accelerations
+        Exudyn computes the accelerations at t = 0 from the equations of motion (True,
+        ``computeInitialAccelerations``), or takes those the system's initial state holds
+        (False): a start at speed on Lie-group nodes sets them
+        (:func:`rotormbs.mbs.start.start_accelerations`).
     """
     import exudyn as exu
 
@@ -358,6 +364,8 @@ def simulation_settings(
     integration.newton.relativeTolerance = float(relative_tolerance)
     integration.newton.absoluteTolerance = float(absolute_tolerance)
     integration.generalizedAlpha.spectralRadius = float(spectral_radius)
+    integration.generalizedAlpha.computeInitialAccelerations = bool(initial_accelerations)
+    integration.generalizedAlpha.resetAccelerations = bool(initial_accelerations)
     # Lie-group nodes (MultibodyOptions.beam_nodes = "lie_group"): Bruls and Cardona's
     # kinematic relations, without the tangent operator, which the sparse solver cannot
     # take. Exudyn 1.13's default, the sigma-modified relations, let a spinning beam shaft
