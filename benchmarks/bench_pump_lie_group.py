@@ -218,6 +218,8 @@ NEWTON_VARIANTS = (
     ("LG 0.9 modified 1e-9", "lie_group", 0.9, 1e-9, True, False),
     ("EP 0.5 modified, Jac/step 1e-8", "euler", 0.5, 1e-8, True, True),
     ("LG 0.9 modified 1e-8", "lie_group", 0.9, 1e-8, True, False),
+    ("LG 0.5 full 1e-8", "lie_group", 0.5, 1e-8, False, False),
+    ("LG 0.5 modified 1e-8", "lie_group", 0.5, 1e-8, True, False),
 )
 
 

@@ -180,3 +180,35 @@ def test_balanced_bladed_rotor_started_at_speed_stays_centred_on_lie_group_nodes
     assert result.complete
     steady = rotormbs.unbalance_response(model, [speed], model.unbalances[0].position)
     assert np.max(result.orbit_radius) < 1e-6 * float(steady.major_semi_axis[0])
+
+
+def test_bladed_rotors_default_to_lie_group_nodes_and_their_settings():
+    """The per-model choice (``docs/notes/rotation_parametrisation.md``, section 5): rotors
+    with blade rows on Lie-group nodes with spectral radius 0.9 (0.5 with an FFRF body,
+    whose frame is an Euler-parameter node) and modified Newton at 1e-8; the others on
+    Euler parameters with 0.5; a given node type is kept. The step limit with 0.9 is
+    0.45 rad per step on all-beam Lie-group rotors (0.11 otherwise)."""
+    from rotormbs.mbs.settings import (
+        check_rotation_per_step,
+        largest_rotation_per_step,
+        newton_defaults,
+        runup_spectral_radius,
+    )
+
+    models = Path(__file__).parent.parent / "models"
+    pump = rotormbs.load_model(models / "mstmp.toml")
+    friswell = rotormbs.load_model(models / "friswell_runup.toml")
+    chosen = MultibodyOptions().for_model(pump)
+    assert chosen.beam_nodes == "lie_group" and chosen.lie_group_beams
+    assert MultibodyOptions().for_model(friswell).beam_nodes == "euler"
+    assert MultibodyOptions(beam_nodes="euler").for_model(pump).beam_nodes == "euler"
+    assert runup_spectral_radius(chosen) == 0.9
+    assert runup_spectral_radius(MultibodyOptions(turbo="ffrf").for_model(pump)) == 0.5
+    assert runup_spectral_radius(MultibodyOptions().for_model(friswell)) == 0.5
+    assert newton_defaults(pump, "lie_group") == (1e-8, True)
+    assert newton_defaults(pump, "euler") == (1e-8, False)
+    assert largest_rotation_per_step(0.9, lie_group_beams=True) == 0.45
+    assert largest_rotation_per_step(0.9) == 0.11
+    check_rotation_per_step(3770.0, 4e-5, 0.9, lie_group_beams=True)
+    with pytest.raises(AnalysisError, match="is stable up to 0.11 rad per step"):
+        check_rotation_per_step(3770.0, 4e-5, 0.9)

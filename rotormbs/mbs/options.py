@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from ..errors import AnalysisError
 
@@ -14,6 +14,24 @@ BODY_FORMULATIONS = ("ffrf", "beam")
 
 #: Rigid-body nodes of the geometrically exact beams (shaft, turbo, blade rows).
 BEAM_NODES = ("euler", "lie_group")
+
+
+def default_beam_nodes(model) -> str:
+    """The beam nodes of ``model``'s multibody runs when the options leave them open:
+    ``"lie_group"`` for rotors with blade rows, ``"euler"`` for the others.
+
+    Measured (``docs/notes/rotation_parametrisation.md``, section 5): on the pump
+    (``models/mstmp.toml``) from 30,000 to 36,000 rpm at the README run-up's step (40 us),
+    against a 1/160-revolution reference, Lie-group nodes with their run-up settings
+    (spectral radius 0.9, modified Newton at 1e-8) are off by -1.6e-3 in the peak orbit and
+    -1.6e-2 in the peak blade-tip flap, where Euler parameters with theirs (0.5, full
+    Newton) are off by -1.8e-2 and -3.1e-2 for about twice the CPU; the balanced pump
+    started at 36,000 rpm stays centred to 5e-11 m (Euler parameters 6.5e-10 m). On rotors
+    without blades the node types cost the same for the same run-up (Friswell: 9.0 against
+    8.7 s, peaks within 6e-4 of each other), and every committed report of those rotors,
+    the drops' step rules included, is measured on Euler parameters.
+    """
+    return "lie_group" if model.blade_rows else "euler"
 
 
 @dataclass(frozen=True)
@@ -74,6 +92,7 @@ class MultibodyOptions:
         ``"lie_group"`` nodes it keeps its angular momentum to round-off
         (``docs/notes/rotation_parametrisation.md``). An FFRF body's floating frame stays
         on Euler parameters either way (``docs/multibody.md``), the sleeves on Rxyz nodes.
+        None (the default) chooses per model (:meth:`for_model`, :func:`default_beam_nodes`).
     """
 
     axial_stiffness: float | None = None
@@ -89,7 +108,7 @@ class MultibodyOptions:
     ffrf_eigenmodes: int = 12
     ffrf_stiffness_damping: float = 0.0
     blade_subdivisions: int = 2
-    beam_nodes: str = "euler"
+    beam_nodes: str | None = None
 
     def __post_init__(self):
         if self.drive not in DRIVES:
@@ -103,7 +122,7 @@ class MultibodyOptions:
                 raise AnalysisError(f"multibody options: {name} must be one of "
                                     f"{', '.join(BODY_FORMULATIONS)}, got "
                                     f"{getattr(self, name)!r}")
-        if self.beam_nodes not in BEAM_NODES:
+        if self.beam_nodes is not None and self.beam_nodes not in BEAM_NODES:
             raise AnalysisError(f"multibody options: beam_nodes must be one of "
                                 f"{', '.join(BEAM_NODES)}, got {self.beam_nodes!r}")
         for name in ("beam_subdivisions", "blade_subdivisions"):
@@ -111,6 +130,21 @@ class MultibodyOptions:
             if not (isinstance(value, int) and value >= 1):
                 raise AnalysisError(f"multibody options: {name} must be a whole number "
                                     f">= 1, got {value!r}")
+
+    def for_model(self, model) -> MultibodyOptions:
+        """These options with ``beam_nodes`` chosen for ``model`` where it is None
+        (:func:`default_beam_nodes`)."""
+        if self.beam_nodes is not None:
+            return self
+        return replace(self, beam_nodes=default_beam_nodes(model))
+
+    @property
+    def lie_group_beams(self) -> bool:
+        """Every rotor body a geometrically exact beam on Lie-group nodes (no FFRF body,
+        whose floating frame is an Euler-parameter node):
+        :func:`~rotormbs.mbs.settings.runup_spectral_radius` and the step limit
+        (:func:`~rotormbs.mbs.settings.largest_rotation_per_step`) go by it."""
+        return self.beam_nodes == "lie_group" and self.shaft == "beam" and self.turbo == "beam"
 
     def formulation(self, body: str) -> str:
         """Formulation of the body called ``body`` (``"shaft"`` or the turbo's name)."""

@@ -31,6 +31,7 @@ from .settings import (
     IntegratorSettings,
     newton_defaults,
     quiet_allocation_check,
+    runup_spectral_radius,
     simulation_settings,
 )
 from .start import set_start_accelerations
@@ -281,13 +282,15 @@ def simulate_runup(
     if rotor.journals:
         start_at_equilibrium(rotor, speed0)
     given_start = set_start_accelerations(rotor, speed0)
-    tolerance, modified = newton_defaults(model)
+    tolerance, modified = newton_defaults(model, rotor.options.beam_nodes)
     if settings.relative_tolerance is not None:
         tolerance = settings.relative_tolerance
     if settings.modified_newton is not None:
         modified = settings.modified_newton
     simulation = simulation_settings(
-        duration, settings.step, spectral_radius=settings.spectral_radius,
+        duration, settings.step,
+        spectral_radius=(runup_spectral_radius(rotor.options) if settings.spectral_radius is None
+                         else settings.spectral_radius),
         relative_tolerance=tolerance, absolute_tolerance=settings.absolute_tolerance,
         modified_newton=modified, jacobian_every_step=settings.jacobian_every_step,
         numerical_jacobian=settings.numerical_jacobian,

@@ -7,9 +7,11 @@ the verification cases) gets its ``exudyn.SimulationSettings`` from
 are written in one place.
 
 Why the defaults (Exudyn 1.13.6, measured; DESIGN.md field notes): generalised-alpha with
-spectral radius 0.5 for run-ups and 0.9 for the identification transients of the
-validation (:data:`RUNUP_SPECTRAL_RADIUS`, :data:`IDENTIFICATION_SPECTRAL_RADIUS`, and
-:func:`largest_rotation_per_step` for the step limit each one sets); Newton's relative
+spectral radius 0.5 for run-ups (0.9 on rotors all of beams on Lie-group nodes, the
+bladed rotors' default: :func:`runup_spectral_radius`) and 0.9 for the identification
+transients of the validation (:data:`RUNUP_SPECTRAL_RADIUS`,
+:data:`IDENTIFICATION_SPECTRAL_RADIUS`, and :func:`largest_rotation_per_step` for the step
+limit each one sets); Newton's relative
 tolerance 1e-6 and absolute tolerance 1e-4 (the library default 1e-8 makes stiff beam
 rotors halve their steps endlessly, and a start from rest wants the absolute tolerance);
 the sparse linear solver (about 20 % faster than the dense one on the Friswell beam rotor,
@@ -65,12 +67,13 @@ revolution per step, the 8.3 kg drop test rotor (beam shaft, disk, sleeves, race
 contact, magnetic bearings and drive off) 2.5407 rad/s, and the same rigid body on an
 Rxyz node, whose spin angle grows linearly, nothing (0.0). The rotor's torsion modes,
 the drive's release and the sleeves' joints take nothing measurable. (The pump,
-``models/mstmp.toml``, loses more: its kinetic energy at 36,000 rpm without contact
-fell as a spin loss of 10.0 rad/s in 5 ms at 0.5 and 1/40 revolution, 8 times the
-EP rate, 0.0148 rad/s at 0.9 and 1/80 revolution, 3.8 times it, and its kinetic and
-strain energy 0.0035 rad/s in 10 ms at 0.9 and 1/160, all in the first 5 ms; its blade nodes
-circle the axis, so their Cartesian coordinates oscillate at Omega itself, a likely
-share not measured apart.) Relative spin lost
+``models/mstmp.toml``, on Euler-parameter beam nodes, loses more: its kinetic energy at
+36,000 rpm without contact fell as a spin loss of 10.0 rad/s in 5 ms at 0.5 and 1/40
+revolution, 8 times the EP rate, 0.0148 rad/s at 0.9 and 1/80 revolution, 3.8 times it,
+and its kinetic and strain energy 0.0035 rad/s in 10 ms at 0.9 and 1/160, all in the
+first 5 ms; its blade nodes circle the axis, so their Cartesian coordinates oscillate at
+Omega itself, a likely share not measured apart. On the Lie-group nodes it has by
+default now, 0.0018 rad/s in 10 ms at 0.9 and 1/160.) Relative spin lost
 per second by the rigid EP body at 3770 rad/s (Exudyn 1.13.6):
 
 ======== ======== ======== ======== ======== ========
@@ -105,13 +108,15 @@ from ..errors import AnalysisError
 from ..model import RotorModel
 
 __all__ = ["DROP_SPECTRAL_RADIUS", "DROP_STEPS_PER_REVOLUTION", "IDENTIFICATION_SPECTRAL_RADIUS",
-           "RUNUP_SPECTRAL_RADIUS", "IntegratorSettings",
+           "LIE_GROUP_RUNUP_SPECTRAL_RADIUS", "RUNUP_SPECTRAL_RADIUS", "IntegratorSettings",
            "check_rotation_per_step", "largest_rotation_per_step", "newton_defaults",
-           "quiet_allocation_check",
+           "quiet_allocation_check", "runup_spectral_radius",
            "simulation_settings"]
 
 #: Generalised-alpha spectral radius of run-ups (module docstring: the step limit it sets).
 RUNUP_SPECTRAL_RADIUS = 0.5
+#: Run-ups of rotors all of beams on Lie-group nodes (:func:`runup_spectral_radius`).
+LIE_GROUP_RUNUP_SPECTRAL_RADIUS = 0.9
 #: Spectral radius of the validation's identification transients (least numerical damping).
 IDENTIFICATION_SPECTRAL_RADIUS = 0.9
 #: Spectral radius of drops, whose free spin the Euler parameters must keep (module
@@ -121,18 +126,38 @@ DROP_SPECTRAL_RADIUS = 0.9
 DROP_STEPS_PER_REVOLUTION = 160
 
 
-def largest_rotation_per_step(spectral_radius: float) -> float:
+def largest_rotation_per_step(spectral_radius: float, lie_group_beams: bool = False) -> float:
     """Largest rotation per step Omega h (rad) measured stable with ``spectral_radius``
     on every formulation of the pump (module docstring): 0.30 for rho_inf <= 0.5, else
     0.11 (measured at 0.9; between 0.5 and 0.9 the smaller value is kept, as 0.7 already
-    let an FFRF turbo grow at 0.23)."""
-    return 0.30 if spectral_radius <= 0.5 else 0.11
+    let an FFRF turbo grow at 0.23). Rotors all of beams on Lie-group nodes
+    (``lie_group_beams``, :attr:`~rotormbs.mbs.options.MultibodyOptions.lie_group_beams`)
+    with rho_inf > 0.5: 0.45 (``docs/notes/rotation_parametrisation.md``: with 0.9 the
+    Friswell run-up completed at 0.157-0.598 rad per step, its peak 0.32 % off at 0.449,
+    and the pump with its blade rows at every step up to 0.898 rad over 20 ms at 36,000 rpm,
+    where Euler-parameter nodes diverged between 0.157 and 0.314 rad on the Friswell rotor)."""
+    if spectral_radius <= 0.5:
+        return 0.30
+    return 0.45 if lie_group_beams else 0.11
 
 
-def check_rotation_per_step(top_speed: float, step: float, spectral_radius: float) -> None:
+def runup_spectral_radius(options) -> float:
+    """Generalised-alpha spectral radius of a run-up with multibody ``options`` (resolved
+    for the model, :meth:`~rotormbs.mbs.options.MultibodyOptions.for_model`):
+    :data:`LIE_GROUP_RUNUP_SPECTRAL_RADIUS` (0.9) on rotors all of beams on Lie-group nodes,
+    else :data:`RUNUP_SPECTRAL_RADIUS` (0.5), whose step limit Euler-parameter nodes and
+    FFRF frames need (module docstring). Measured on the pump from 30,000 to 36,000 rpm at
+    the README run-up's step (40 us) against a 1/160-revolution reference
+    (``docs/notes/rotation_parametrisation.md``, "Newton on the pump"): Lie-group nodes
+    with 0.9 peak orbit -1.6e-3 and blade tip -1.6e-2 off it, with 0.5 -5.3e-3 and -5.6e-2."""
+    return LIE_GROUP_RUNUP_SPECTRAL_RADIUS if options.lie_group_beams else RUNUP_SPECTRAL_RADIUS
+
+
+def check_rotation_per_step(top_speed: float, step: float, spectral_radius: float,
+                            lie_group_beams: bool = False) -> None:
     """Refuse a step whose rotation at ``top_speed`` (rad/s) exceeds
     :func:`largest_rotation_per_step`, naming the step that would do."""
-    limit = largest_rotation_per_step(spectral_radius)
+    limit = largest_rotation_per_step(spectral_radius, lie_group_beams)
     if top_speed * step > limit * (1.0 + 1e-9):
         raise AnalysisError(
             f"step {step:g} s turns the rotor by {top_speed * step:.3g} rad per step at "
@@ -154,7 +179,7 @@ class IntegratorSettings:
         Fixed time step (s).
     spectral_radius
         Generalised-alpha spectral radius at infinite frequency (1: no numerical damping);
-        default :data:`RUNUP_SPECTRAL_RADIUS`.
+        None (the default): :func:`runup_spectral_radius` of the run's options.
     relative_tolerance, absolute_tolerance
         Newton's tolerances.
     modified_newton
@@ -185,21 +210,17 @@ class IntegratorSettings:
     (9.39109e-6 m) and blade-tip deflection (1.84596e-6 m), and a reference at Newton's
     tolerance 1e-10 the same to 1e-5; the Friswell run-up (0 to 4000 rpm in 3 s, 8000
     steps, modified Newton at 1e-6) 8.2 s against 8.6-8.9 s, peak orbit equal to 1e-6.
-    Not taken: modified Newton with a Jacobian every step on the pump
-    (``modifiedNewtonJacUpdatePerStep``) was 1.6-1.9 times faster, but its blade-tip
-    peak came out 0.8 % above full Newton's at the same step whatever the relative (1e-8
-    to 1e-10) and absolute (1e-4 to 1e-7) tolerance, so it does not converge to the same
-    solution; on the Friswell run-up it was 1.15 times faster, peak orbit 1.6e-4 off.
-    Against a converged reference (``jacobian_every_step``; note
-    ``docs/notes/rotation_parametrisation.md``, "Newton on the pump") that shift is inside
-    the step's own error (EP, 40 us: tip 3.1 % off the reference with full Newton, 4.1 %
-    with it), and on Lie-group nodes every modified variant gives full Newton's peaks to
-    1.3e-4, modified Newton at 1e-8 for 1.2-2.3 times less CPU than the production EP
-    setting; the defaults are unchanged.
+    Modified Newton on the pump (``modifiedNewtonJacUpdatePerStep`` or plain): on
+    Euler-parameter nodes its blade-tip peak came out 0.8-1.1 % off full Newton's at the
+    same step whatever the tolerance, so it does not converge to the same solution there
+    (inside the step's own error against a converged reference, but a different answer);
+    on Lie-group nodes every variant gives full Newton's peaks to 1e-4, and plain modified
+    Newton at 1e-8 is the bladed rotors' default there (:func:`newton_defaults`,
+    ``docs/notes/rotation_parametrisation.md``, "Newton on the pump").
     """
 
     step: float
-    spectral_radius: float = RUNUP_SPECTRAL_RADIUS
+    spectral_radius: float | None = None
     relative_tolerance: float | None = None
     absolute_tolerance: float = 1e-4
     modified_newton: bool | None = None
@@ -230,14 +251,23 @@ def quiet_allocation_check() -> None:
     exudyn.solver.solverCheckMemoryAllocationsThreshold = float("inf")
 
 
-def newton_defaults(model: RotorModel) -> tuple[float, bool]:
-    """Newton's relative tolerance and whether to use modified Newton, for ``model``.
+def newton_defaults(model: RotorModel, beam_nodes: str = "euler") -> tuple[float, bool]:
+    """Newton's relative tolerance and whether to use modified Newton, for ``model`` on
+    ``beam_nodes`` (:class:`~rotormbs.mbs.options.MultibodyOptions`).
 
     Rotors without blades: 1e-6 and modified Newton (fastest, measured; 1e-8 costs 15 %
-    on the Friswell and Jeffcott run-ups for identical orbits). With blade rows: 1e-8 and
-    full Newton. The blades' axial and lag modes (10-30 kHz) under centrifugal load collect
-    the error a looser tolerance leaves: on the pump model at 36,000 rpm the orbit of the
-    balanced rotor jumped from 1e-9 m to 2e-6 m after about 80 steps with 1e-6 or 1e-7
+    on the Friswell and Jeffcott run-ups for identical orbits). With blade rows on
+    Lie-group nodes: 1e-8 and modified Newton; there every Newton variant gives full
+    Newton's peaks (pump from 30,000 to 36,000 rpm at 40 us: orbit to 1e-6, blade tip to
+    1e-4, far inside the step's own error of 1.6e-3 and 1.6e-2 against a 1/160-revolution
+    reference) for 0.65 of full Newton's CPU, 7.7 iterations on one Jacobian per step
+    against 4.0 Jacobians (``docs/notes/rotation_parametrisation.md``, "Newton on the
+    pump"), and the balanced pump at 36,000 rpm stays centred to 5e-11 m. With blade rows
+    on Euler-parameter nodes: 1e-8 and full Newton (there modified Newton lands
+    elsewhere: orbit peak +1.2 % and tip -1.1 % off full Newton's at the same step). The
+    blades' axial and lag modes (10-30 kHz) under centrifugal load collect the error a
+    looser tolerance leaves (Euler-parameter nodes): on the pump model at 36,000 rpm the
+    orbit of the balanced rotor jumped from 1e-9 m to 2e-6 m after about 80 steps with 1e-6 or 1e-7
     and stayed at 5e-11 m over 600 steps with 1e-8; modified Newton, even at 2000 rad/s,
     left a spurious 1.8e-6 m orbit where full Newton gave 5e-10 m.
     Journal bearings: 1e-9 and full Newton. Looser, Newton stops at a wrong state now and
@@ -249,7 +279,7 @@ def newton_defaults(model: RotorModel) -> tuple[float, bool]:
     cost the same.
     """
     if model.blade_rows:
-        return 1e-8, False
+        return 1e-8, beam_nodes == "lie_group"
     if model.has_journal_bearings:
         return 1e-9, False
     return 1e-6, True

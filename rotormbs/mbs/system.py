@@ -201,7 +201,7 @@ def build_multibody(
     import exudyn as exu
     import exudyn.utilities as ut
 
-    options = options or MultibodyOptions()
+    options = (options or MultibodyOptions()).for_model(model)
     touchdown_shaft = [t.position for t in model.touchdown_bearings if t.body == "shaft"]
     recorded = sorted(set(model_stations(model)) | {float(s) for s in stations}
                       | set(touchdown_shaft))
