@@ -137,11 +137,13 @@ def test_pump_unbalance_orbit_at_speed_with_every_formulation(pump, shaft, turbo
     blades started stretched), every combination of shaft and turbo formulation (FFRF on
     12 cells around), the run-ups' integrator settings in 80 us steps (0.15 rad per step):
     after 0.1 s (six decay times of the AMB modes) the orbit at the turbo flange has the
-    linear steady unbalance response's semi-axes within 2 % (measured, x and y: beam/beam
-    +0.03 / +0.47 %, FFRF shaft and beam turbo +0.56 / +1.01 %, beam shaft and FFRF turbo
-    -0.60 / +0.04 %, FFRF shaft and turbo -0.01 / +1.54 %). With a spectral radius of 0.9
-    in the same steps the FFRF turbo grew (+15 % with a beam shaft, 150 times with an FFRF
-    shaft): the step limit of :mod:`rotormbs.mbs.settings`."""
+    linear steady unbalance response's semi-axes within 2 % (measured, x and y, on the
+    default Lie-group beam nodes: beam/beam -0.17 / -0.20 % (spectral radius 0.9), FFRF
+    shaft and beam turbo +0.67 / -0.11 %, beam shaft and FFRF turbo +0.11 / -0.54 %, FFRF
+    shaft and turbo -0.02 / +1.70 % (0.5); on Euler-parameter nodes, all with 0.5, +0.03 /
+    +0.47, +0.56 / +1.01, -0.60 / +0.04 and -0.01 / +1.54 %). With a spectral radius of
+    0.9 in the same steps the FFRF turbo grew (+15 % with a beam shaft, 150 times with an
+    FFRF shaft; Euler-parameter nodes): the step limit of :mod:`rotormbs.mbs.settings`."""
     from rotormbs.mbs.options import MultibodyOptions
     from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
 
@@ -251,7 +253,8 @@ def _bladeless_orbit(pump, rotation_per_step, spectral_radius, turbo="beam"):
 
 @pytest.mark.exudyn
 def test_runup_spectral_radius_is_stable_at_twice_the_default_rotation_per_step(pump):
-    """Why the run-ups integrate with a spectral radius of 0.5 (:mod:`rotormbs.mbs.settings`):
+    """Why the run-ups on Euler-parameter beam nodes (rotors without blade rows, as here)
+    integrate with a spectral radius of 0.5 (:mod:`rotormbs.mbs.settings`):
     at 0.30 rad per step (its stated limit, about twice the default step's 0.157 rad) the
     start-up transient of the pump's orbit (10 times the linear steady orbit of 1.06e-6 m
     in the first 10 ms) decays (measured over the last 5 ms: 4.7e-6 m), while with 0.9 it

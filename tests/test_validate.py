@@ -108,3 +108,22 @@ def test_validate_refuses_speeds_for_a_journal_rotor(tmp_path, capsys):
         "speeds set by its linear stability threshold (0.4, 0.8 and 1.1 times it and a "
         "run-up through it), so speeds cannot be given\n")
     assert not (tmp_path / "validation.json").exists()
+
+
+def test_measured_frf_peak_is_found_anywhere_within_the_frequency_tolerance():
+    """A lightly damped measured peak 0.4 % below the linear one (the pump's 572 Hz peak
+    at 36,000 rpm, 12.5 rad/s at a bin spacing of 1.4 rad/s) is the peak compared, not the
+    point at the edge of a narrower search; with a 0.1 % tolerance the search stays at
+    the edge of its band."""
+    import numpy as np
+
+    from rotormbs.validate.response import measured_peak
+
+    omegas = np.arange(3400.0, 3800.0, 1.43)
+    linear_peak, measured_at = 3596.7, 3582.3
+    measured = 1.0 / np.abs(omegas**2 - measured_at**2 + 2j * 0.004 * measured_at * omegas)
+    i = int(np.argmin(np.abs(omegas - linear_peak)))
+    j = measured_peak(omegas, measured, i, 0.01)
+    assert abs(omegas[j] - measured_at) <= 1.43 / 2
+    narrow = measured_peak(omegas, measured, i, 0.001)
+    assert omegas[i] - omegas[narrow] == pytest.approx(0.001 * omegas[i], abs=1.43)

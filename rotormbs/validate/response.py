@@ -25,7 +25,9 @@ def frf_checks(model: RotorModel, speed: float, station: float | None = None,
     Fourier transformed; their ratio is then exactly the transfer function on the line
     :math:`s = \sigma + i\omega` (the exponential window shifts the Laplace variable), which
     the linear model evaluates from its modes. Peaks (local maxima above 5 % of the
-    largest) are compared in frequency and magnitude, and the phase at each peak.
+    largest) are compared in frequency and magnitude, and the phase at each peak; the
+    measured peak is the largest measured magnitude within ``frequency_tolerance`` of the
+    linear peak's frequency.
     """
     from ..linear.assembly import assemble
     from ..linear.modal import modal
@@ -64,8 +66,7 @@ def frf_checks(model: RotorModel, speed: float, station: float | None = None,
     peaks = [i for i in range(1, len(omegas) - 1) if magnitude[i] >= magnitude[i - 1]
              and magnitude[i] > magnitude[i + 1] and magnitude[i] > 0.05 * magnitude.max()]
     for number, i in enumerate(peaks, start=1):
-        window_i = slice(max(i - 8, 0), i + 9)
-        j = window_i.start + int(np.argmax(np.abs(measured[window_i])))
+        j = measured_peak(omegas, measured, i, frequency_tolerance)
         where = f"FRF peak {number} at {rad_s_to_rpm(speed):.0f} rpm"
         checks.append(Check.relative(f"{where}: frequency", "frequency (rad/s)",
                                      omegas[i], omegas[j], frequency_tolerance))
@@ -78,6 +79,17 @@ def frf_checks(model: RotorModel, speed: float, station: float | None = None,
                             float(np.degrees(phase_error)), 10.0,
                             bool(np.degrees(phase_error) <= 10.0)))
     return checks, (omegas, linear, measured, sigma)
+
+
+def measured_peak(omegas, measured, i: int, frequency_tolerance: float) -> int:
+    """Index of the measured FRF peak that answers the linear peak at ``omegas[i]``: the
+    largest ``|measured|`` within ``frequency_tolerance`` (relative) of that frequency.
+    A search over 8 bins either side, narrower than the tolerance, took a point on the
+    flank of the pump's 572 Hz peak at 36,000 rpm, which lies 0.4 % below the linear one
+    on Lie-group nodes, and compared magnitude and phase there instead of at the peak."""
+    omegas = np.asarray(omegas, dtype=float)
+    band = np.flatnonzero(np.abs(omegas - omegas[i]) <= frequency_tolerance * omegas[i])
+    return int(band[np.argmax(np.abs(np.asarray(measured)[band]))])
 
 
 def steady_peak_speed(model: RotorModel, station: float, low: float, high: float,
