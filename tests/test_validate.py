@@ -62,7 +62,7 @@ def test_runup_peak_converges_to_critical_speed():
 @pytest.mark.parametrize("name, extra", [
     ("friswell_5_9_1", []),
     ("jeffcott", []),
-    ("mstmp", ["--speeds-rpm", "0:36000:3", "--jobs", "2"]),  # 68 min on 2 cores
+    ("mstmp", ["--speeds-rpm", "0:36000:3", "--jobs", "2"]),  # 41 min on 2 cores
     ("journal_rotor", ["--jobs", "2"]),  # committed from one process: the same numbers
 ])
 def test_committed_report_regenerates(tmp_path, name, extra):
@@ -111,10 +111,10 @@ def test_validate_refuses_speeds_for_a_journal_rotor(tmp_path, capsys):
 
 
 def test_measured_frf_peak_is_found_anywhere_within_the_frequency_tolerance():
-    """A lightly damped measured peak 0.4 % below the linear one (the pump's 572 Hz peak
-    at 36,000 rpm, 12.5 rad/s at a bin spacing of 1.4 rad/s) is the peak compared, not the
-    point at the edge of a narrower search; with a 0.1 % tolerance the search stays at
-    the edge of its band."""
+    """A lightly damped measured peak 0.4 % below the linear one (14 rad/s at a bin
+    spacing of 1.4 rad/s; the pump's 572 Hz peak at 36,000 rpm lies 0.9 % below) is the
+    peak compared, not the point at the edge of a narrower search; with a 0.1 % tolerance
+    the search stays at the edge of its band."""
     import numpy as np
 
     from rotormbs.validate.response import measured_peak

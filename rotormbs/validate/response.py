@@ -85,8 +85,10 @@ def measured_peak(omegas, measured, i: int, frequency_tolerance: float) -> int:
     """Index of the measured FRF peak that answers the linear peak at ``omegas[i]``: the
     largest ``|measured|`` within ``frequency_tolerance`` (relative) of that frequency.
     A search over 8 bins either side, narrower than the tolerance, took a point on the
-    flank of the pump's 572 Hz peak at 36,000 rpm, which lies 0.4 % below the linear one
-    on Lie-group nodes, and compared magnitude and phase there instead of at the peak."""
+    flank of the pump's 572 Hz peak at 36,000 rpm on Lie-group nodes, which lies 0.9 %
+    below the linear one (the nearby backward mode's identified pole 0.09 % below its
+    linear one: not explained yet), and compared magnitude and phase there, 23 % and 36
+    degrees off, instead of at the peak (2.3 % and 3 degrees)."""
     omegas = np.asarray(omegas, dtype=float)
     band = np.flatnonzero(np.abs(omegas - omegas[i]) <= frequency_tolerance * omegas[i])
     return int(band[np.argmax(np.abs(np.asarray(measured)[band]))])
