@@ -68,7 +68,11 @@ def set_start_accelerations(rotor, initial_speed: float) -> bool:
 def start_accelerations(rotor, initial_speed: float) -> np.ndarray:
     """Accelerations of every ODE2 coordinate of the assembled ``rotor`` at t = 0 (module
     docstring), from its Euler-parameter twin at the same ``initial_speed`` (rad/s); journal
-    bearings start the twin at its static equilibrium as the run does."""
+    bearings start the twin at its static equilibrium as the run does. The twin is the
+    rotor as :func:`~rotormbs.mbs.system.build_multibody` makes it: what a run's ``setup``
+    hook adds (a drop's touchdown contacts and failing bearings) is not in it, so loads
+    those items apply at t = 0 are missing from the start accelerations (a drop starts
+    with its contacts open; its AMB forces at the centred start are zero)."""
     import exudyn as exu
 
     from .journal import start_at_equilibrium, transfer_modal
