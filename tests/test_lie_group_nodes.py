@@ -189,6 +189,7 @@ def test_bladed_rotors_default_to_lie_group_nodes_and_their_settings():
     Euler parameters with 0.5; a given node type is kept. The step limit with 0.9 is
     0.45 rad per step on all-beam Lie-group rotors (0.11 otherwise)."""
     from rotormbs.mbs.settings import (
+        IntegratorSettings,
         check_rotation_per_step,
         largest_rotation_per_step,
         newton_defaults,
@@ -203,6 +204,8 @@ def test_bladed_rotors_default_to_lie_group_nodes_and_their_settings():
     assert MultibodyOptions().for_model(friswell).beam_nodes == "euler"
     assert MultibodyOptions(beam_nodes="euler").for_model(pump).beam_nodes == "euler"
     assert runup_spectral_radius(chosen) == 0.9
+    assert IntegratorSettings(step=4e-5).spectral_radius_for(chosen) == 0.9
+    assert IntegratorSettings(step=4e-5, spectral_radius=0.5).spectral_radius_for(chosen) == 0.5
     assert runup_spectral_radius(MultibodyOptions(turbo="ffrf").for_model(pump)) == 0.5
     assert runup_spectral_radius(MultibodyOptions().for_model(friswell)) == 0.5
     assert newton_defaults(pump, "lie_group") == (1e-8, True)

@@ -34,6 +34,12 @@ def default_beam_nodes(model) -> str:
     return "lie_group" if model.blade_rows else "euler"
 
 
+def resolved_options(options, model) -> MultibodyOptions:
+    """``options`` (default :class:`MultibodyOptions`) with what they leave open chosen
+    for ``model`` (:meth:`MultibodyOptions.for_model`): what a build of ``model`` uses."""
+    return (options or MultibodyOptions()).for_model(model)
+
+
 @dataclass(frozen=True)
 class MultibodyOptions:
     """Choices of the multibody model.

@@ -53,14 +53,14 @@ def run_to_folder(model, model_path: str, profile, duration: float, out_dir, *,
     from ..linear.response import unbalance_response
     from ..plot_animation import animation_suffix, write_animation
     from ..runup_frames import STROBE
-    from .options import MultibodyOptions
+    from .options import resolved_options
     from .runup import simulate_runup
-    from .settings import IntegratorSettings, check_rotation_per_step, runup_spectral_radius
+    from .settings import IntegratorSettings, check_rotation_per_step
 
     settings = IntegratorSettings(step=step or default_step(profile))
-    resolved = (options or MultibodyOptions()).for_model(model)
-    check_rotation_per_step(profile.top_speed, settings.step, runup_spectral_radius(resolved),
-                            resolved.lie_group_beams)
+    resolved = resolved_options(options, model)
+    check_rotation_per_step(profile.top_speed, settings.step,
+                            settings.spectral_radius_for(resolved), resolved.lie_group_beams)
     out = Path(out_dir)
     runs = []
     # the solution file under a temporary name until the run has ended

@@ -31,7 +31,6 @@ from .settings import (
     IntegratorSettings,
     newton_defaults,
     quiet_allocation_check,
-    runup_spectral_radius,
     simulation_settings,
 )
 from .start import set_start_accelerations
@@ -289,8 +288,7 @@ def simulate_runup(
         modified = settings.modified_newton
     simulation = simulation_settings(
         duration, settings.step,
-        spectral_radius=(runup_spectral_radius(rotor.options) if settings.spectral_radius is None
-                         else settings.spectral_radius),
+        spectral_radius=settings.spectral_radius_for(rotor.options),
         relative_tolerance=tolerance, absolute_tolerance=settings.absolute_tolerance,
         modified_newton=modified, jacobian_every_step=settings.jacobian_every_step,
         numerical_jacobian=settings.numerical_jacobian,

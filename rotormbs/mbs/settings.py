@@ -238,6 +238,13 @@ class IntegratorSettings:
         if not self.step > 0:
             raise AnalysisError(f"step must be positive, got {self.step:g} s")
 
+    def spectral_radius_for(self, options) -> float:
+        """The spectral radius of a run with multibody ``options`` (resolved for the
+        model): the one given, else :func:`runup_spectral_radius`."""
+        if self.spectral_radius is not None:
+            return self.spectral_radius
+        return runup_spectral_radius(options)
+
 
 def quiet_allocation_check() -> None:
     """Turn off the note Exudyn's ``SolveDynamic`` prints on standard output when the

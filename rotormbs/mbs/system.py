@@ -35,7 +35,7 @@ from .bodies import outer_radius_at, rigid_masses, rotor_mass, rotor_polar_inert
 from .connectors import BearingSensors, SpeedTableBearing, add_bearing, add_bolted_joint
 from .drive import add_drive, drive_constants
 from .journal import JournalHandles, add_journal_bearing, applied_loads
-from .options import MultibodyOptions
+from .options import MultibodyOptions, resolved_options
 from .touchdown import TouchdownHandles, add_touchdown_bearing
 
 __all__ = ["MultibodyRotor", "add_gravity", "build_multibody", "natural_frequencies_at_rest"]
@@ -201,7 +201,7 @@ def build_multibody(
     import exudyn as exu
     import exudyn.utilities as ut
 
-    options = (options or MultibodyOptions()).for_model(model)
+    options = resolved_options(options, model)
     touchdown_shaft = [t.position for t in model.touchdown_bearings if t.body == "shaft"]
     recorded = sorted(set(model_stations(model)) | {float(s) for s in stations}
                       | set(touchdown_shaft))
