@@ -27,10 +27,12 @@ Lie-group nodes at that step and at larger ones, the same reference. CPU per sim
 and its ratio to the README step on EP: the speed-up of that run-up's step.
 
 ``newton``: Newton's variants (:data:`NEWTON_VARIANTS`: full, modified with a Jacobian
-every step, modified) at the README step, on the ramp and at constant 36,000 rpm from
-t = 0, against the 1/160-revolution references only; speed-up over production (EP, 0.5,
-full Newton at 1e-8). ``balanced``: the same variants on the pump without unbalance at
-2000 rad/s and 36,000 rpm, whose orbit must stay near zero (``newton_defaults``).
+every step, modified; the blades started where the solver starts them or turned with the
+rotor, :mod:`rotormbs.mbs.predictor`) at the README step, on the ramp and at constant
+36,000 rpm from t = 0, against the 1/160-revolution references only; speed-up over the
+first variant run (production). ``balanced``: the same variants on the pump without
+unbalance at 2000 rad/s and 36,000 rpm, whose orbit must stay near zero
+(``newton_defaults``).
 ``pieces``: the README run-up's start from rest and a ramp at 18,000 rpm, cost only.
 
 Prints tables (``docs/notes/rotation_parametrisation.md``, section 5); nothing is
@@ -62,14 +64,15 @@ NODES = ("euler", "lie_group")
 
 
 def run(model, profile, duration, step, spectral_radius, nodes, tolerance=None,
-        modified=None, every_step=False):
+        modified=None, every_step=None, turned=True):
     """One run; returns the result (or None if it raised) and its CPU time (s). With a
-    ``tolerance`` and no ``modified``, full Newton."""
+    ``tolerance`` and no ``modified``, full Newton; ``turned``: the blades' turned start
+    (``IntegratorSettings.turned_blade_start``)."""
     if modified is None and tolerance:
         modified = False
     settings = IntegratorSettings(step=step, spectral_radius=spectral_radius,
                                   relative_tolerance=tolerance, modified_newton=modified,
-                                  jacobian_every_step=every_step)
+                                  jacobian_every_step=every_step, turned_blade_start=turned)
     start = time.process_time()
     # Exudyn prints its failure banner on stdout; keep the tables readable
     with contextlib.redirect_stdout(io.StringIO()):
@@ -149,7 +152,7 @@ def line(label, result, values, ref, cpu, duration, linear, base=None) -> float:
     per_ms = cpu / (duration * 1e3)
     verdict = "stable" if stable(result, values, linear) else (
         "DIV" if result.complete else f"DIV (stopped at {result.end_time * 1e3:.2f} ms)")
-    text = f"  {label:34s} {verdict:8s}"
+    text = f"  {label:44s} {verdict:8s}"
     if verdict == "stable":
         orbit, tip = values["late_half"], values["tip"]
         text += (f" orbit {orbit:.5e} m ({orbit / ref['late_half'] - 1:+.1e}),"
@@ -209,17 +212,23 @@ def ramp_runs(duration):
 
 
 #: Newton's variants of ``newton``: label, nodes, rho_inf, relative tolerance, modified
-#: Newton, a Jacobian every step. The first is production (blade rows: newton_defaults).
+#: Newton, a Jacobian every step, the blades' turned start. The first is production (blade
+#: rows: newton_defaults, IntegratorSettings.turned_blade_start).
 NEWTON_VARIANTS = (
-    ("EP 0.5 full 1e-8 (production)", "euler", 0.5, 1e-8, False, False),
-    ("LG 0.9 full 1e-8", "lie_group", 0.9, 1e-8, False, False),
-    ("LG 0.9 modified, Jac/step 1e-8", "lie_group", 0.9, 1e-8, True, True),
-    ("LG 0.9 modified, Jac/step 1e-9", "lie_group", 0.9, 1e-9, True, True),
-    ("LG 0.9 modified 1e-9", "lie_group", 0.9, 1e-9, True, False),
-    ("EP 0.5 modified, Jac/step 1e-8", "euler", 0.5, 1e-8, True, True),
-    ("LG 0.9 modified 1e-8", "lie_group", 0.9, 1e-8, True, False),
-    ("LG 0.5 full 1e-8", "lie_group", 0.5, 1e-8, False, False),
-    ("LG 0.5 modified 1e-8", "lie_group", 0.5, 1e-8, True, False),
+    # label, nodes, rho_inf, relative tolerance, modified, Jacobian every step, turned blades
+    ("LG 0.9 mod., Jac/step 1e-7, turned (prod.)", "lie_group", 0.9, 1e-7, True, True, True),
+    ("LG 0.9 modified, Jac/step 1e-8, turned", "lie_group", 0.9, 1e-8, True, True, True),
+    ("EP 0.5 full 1e-8 (EP production)", "euler", 0.5, 1e-8, False, False, False),
+    ("LG 0.9 full 1e-8", "lie_group", 0.9, 1e-8, False, False, False),
+    ("LG 0.9 full 1e-8, turned", "lie_group", 0.9, 1e-8, False, False, True),
+    ("LG 0.9 modified, Jac/step 1e-8", "lie_group", 0.9, 1e-8, True, True, False),
+    ("LG 0.9 modified, Jac/step 1e-9", "lie_group", 0.9, 1e-9, True, True, False),
+    ("LG 0.9 modified 1e-9", "lie_group", 0.9, 1e-9, True, False, False),
+    ("EP 0.5 modified, Jac/step 1e-8", "euler", 0.5, 1e-8, True, True, False),
+    ("LG 0.9 modified 1e-8 (last production)", "lie_group", 0.9, 1e-8, True, False, False),
+    ("LG 0.9 modified 1e-7, turned", "lie_group", 0.9, 1e-7, True, False, True),
+    ("LG 0.5 full 1e-8", "lie_group", 0.5, 1e-8, False, False, False),
+    ("LG 0.5 modified 1e-8", "lie_group", 0.5, 1e-8, True, False, False),
 )
 
 
@@ -238,11 +247,11 @@ def newton_runs(duration, node_types=NODES, only=None):
             refs[nodes] = reference(model, profile, duration, nodes, tuple(refs.values()),
                                     per_revolutions=(160,))
         base = None
-        for label, nodes, rho, tolerance, modified, every_step in NEWTON_VARIANTS:
+        for label, nodes, rho, tolerance, modified, every_step, turned in NEWTON_VARIANTS:
             if nodes not in node_types or (only and only not in label):
                 continue
             result, cpu = run(model, profile, duration, 4e-5, rho, nodes, tolerance,
-                              modified, every_step)
+                              modified, every_step, turned)
             per_ms = line(label, result, measures(result, duration), refs[nodes], cpu,
                           duration, linear, base)
             base = base or per_ms
@@ -263,14 +272,14 @@ def balanced_runs(duration):
               f"{linear:.3e} m", flush=True)
         profile = SpeedProfile(kind="ramp", final_speed=speed, start_speed=speed,
                                ramp_time=1e-9)
-        for label, nodes, rho, tolerance, modified, every_step in NEWTON_VARIANTS:
+        for label, nodes, rho, tolerance, modified, every_step, turned in NEWTON_VARIANTS:
             result, cpu = run(balanced, profile, duration, 4e-5, rho, nodes, tolerance,
-                              modified, every_step)
+                              modified, every_step, turned)
             radius = result.orbit_radius.max(axis=1) if len(result.time) else np.zeros(1)
             peak = float(radius.max())
             blocks = " ".join(f"{radius[i:i + 100].max():.2e}"
                               for i in range(0, len(radius), 100))
-            print(f"  {label:34s} complete {result.complete}, largest orbit {peak:.3e} m "
+            print(f"  {label:44s} complete {result.complete}, largest orbit {peak:.3e} m "
                   f"({peak / linear:.1e} of the linear orbit; per 100 steps {blocks}) | "
                   f"{result.newton_iterations_per_step:.2f} it/step, "
                   f"{result.jacobians_per_step:.2f} Jacobians/step, CPU {cpu:.0f} s",
@@ -280,8 +289,8 @@ def balanced_runs(duration):
 def pieces_runs(duration):
     """The README run-up's other stretches at its step (4e-5 s), ``duration`` s each: the
     smooth law's start from rest, and a ramp 17,500 -> 18,500 rpm started at speed (the
-    law's largest acceleration at mid run); the full-Newton and 1e-8 variants of
-    :data:`NEWTON_VARIANTS`, peaks and cost only (no reference)."""
+    law's largest acceleration at mid run); the production variants (this one's, the last
+    one's, EP's) of :data:`NEWTON_VARIANTS`, peaks and cost only (no reference)."""
     model = rotormbs.load_model(PUMP)
     rpm = rotormbs.rpm_to_rad_s
     for name, profile in (
@@ -292,15 +301,15 @@ def pieces_runs(duration):
                                                        ramp_time=duration))):
         print(f"Pump, {name}, {duration * 1e3:g} ms, 40 us steps", flush=True)
         base = None
-        for label, nodes, rho, tolerance, modified, every_step in NEWTON_VARIANTS:
-            if nodes != "lie_group" and "production" not in label or tolerance != 1e-8:
+        for label, nodes, rho, tolerance, modified, every_step, turned in NEWTON_VARIANTS:
+            if "prod" not in label:
                 continue
             result, cpu = run(model, profile, duration, 4e-5, rho, nodes, tolerance,
-                              modified, every_step)
+                              modified, every_step, turned)
             k = int(np.argmin(np.abs(result.stations - FLANGE)))
             per_ms = cpu / (duration * 1e3)
             base = base or per_ms
-            print(f"  {label:34s} complete {result.complete}, peak orbit "
+            print(f"  {label:44s} complete {result.complete}, peak orbit "
                   f"{result.orbit_radius[:, k].max():.5e} m, tip "
                   f"{np.abs(result.blade_tip_deflection).max():.5e} m | "
                   f"{result.newton_iterations_per_step:.2f} it/step, "

@@ -445,7 +445,7 @@ def runup_variant(model, node_type: str, profile, duration: float, step: float,
 
     mbs.SetPreStepUserFunction(pre_step)
     mbs.Assemble()
-    tolerance, modified = newton_defaults(model)
+    tolerance, modified, _ = newton_defaults(model)
     sim = simulation_settings(duration, step, spectral_radius=spectral_radius,
                               relative_tolerance=tolerance, absolute_tolerance=1e-4,
                               modified_newton=modified, jacobian_shortcuts=True)

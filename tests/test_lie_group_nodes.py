@@ -146,8 +146,10 @@ def test_balanced_bladed_rotor_started_at_speed_stays_centred_on_lie_group_nodes
       Exudyn's own start on these nodes takes the constraints' quadratic velocity term
       along the rotation vector instead of the rotation;
     - over 200 steps of 100 us the largest orbit stays below 1e-6 of the linear steady
-      unbalance orbit (measured 2.4e-10 of it; Euler-parameter nodes 8.5e-7; Exudyn's start
-      on Lie-group nodes 4.4e-3, with rho_inf 0.5)."""
+      unbalance orbit (measured 2.1e-7 of it; Euler-parameter nodes 8.5e-7; Exudyn's start
+      on Lie-group nodes 4.4e-3, with rho_inf 0.5), Newton at a relative tolerance of
+      1e-9 so that what is left is the start's: at the run-ups' 1e-7 Newton's own residual
+      leaves 1.2e-5 of it (3.2e-11 m, flat over 1000 steps; ``newton_defaults``)."""
     import exudyn as exu
 
     from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
@@ -175,7 +177,8 @@ def test_balanced_bladed_rotor_started_at_speed_stays_centred_on_lie_group_nodes
     assert checked == sum(row.groups * (row.elements * 2 + 1) for row in model.blade_rows)
 
     profile = SpeedProfile(kind="ramp", final_speed=speed, start_speed=speed, ramp_time=1e-9)
-    result = simulate_runup(balanced, profile, 200 * 1e-4, IntegratorSettings(step=1e-4),
+    result = simulate_runup(balanced, profile, 200 * 1e-4,
+                            IntegratorSettings(step=1e-4, relative_tolerance=1e-9),
                             options=LIE_GROUP, progress=False)
     assert result.complete
     steady = rotormbs.unbalance_response(model, [speed], model.unbalances[0].position)
@@ -185,7 +188,8 @@ def test_balanced_bladed_rotor_started_at_speed_stays_centred_on_lie_group_nodes
 def test_bladed_rotors_default_to_lie_group_nodes_and_their_settings():
     """The per-model choice (``docs/notes/rotation_parametrisation.md``, section 5): rotors
     with blade rows on Lie-group nodes with spectral radius 0.9 (0.5 with an FFRF body,
-    whose frame is an Euler-parameter node) and modified Newton at 1e-8; the others on
+    whose frame is an Euler-parameter node) and modified Newton at 1e-7 with a Jacobian
+    at the start of every step; the others on
     Euler parameters with 0.5; a given node type is kept. The step limit with 0.9 is
     0.45 rad per step on all-beam Lie-group rotors (0.11 otherwise)."""
     from rotormbs.mbs.settings import (
@@ -208,8 +212,8 @@ def test_bladed_rotors_default_to_lie_group_nodes_and_their_settings():
     assert IntegratorSettings(step=4e-5, spectral_radius=0.5).spectral_radius_for(chosen) == 0.5
     assert runup_spectral_radius(MultibodyOptions(turbo="ffrf").for_model(pump)) == 0.5
     assert runup_spectral_radius(MultibodyOptions().for_model(friswell)) == 0.5
-    assert newton_defaults(pump, "lie_group") == (1e-8, True)
-    assert newton_defaults(pump, "euler") == (1e-8, False)
+    assert newton_defaults(pump, "lie_group") == (1e-7, True, True)
+    assert newton_defaults(pump, "euler") == (1e-8, False, False)
     assert largest_rotation_per_step(0.9, lie_group_beams=True) == 0.45
     assert largest_rotation_per_step(0.9) == 0.11
     check_rotation_per_step(3770.0, 4e-5, 0.9, lie_group_beams=True)

@@ -9,7 +9,7 @@ import pytest
 
 import rotormbs
 from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
-from rotormbs.mbs.settings import simulation_settings
+from rotormbs.mbs.settings import newton_defaults, simulation_settings
 from rotormbs.profiles import SpeedProfile
 
 pytestmark = pytest.mark.exudyn
@@ -30,8 +30,10 @@ def _tiny_runup(models_dir, every_step: bool):
     return simulate_runup(model, profile, STEPS * step, settings, progress=False)
 
 
-def test_jacobian_every_step_is_off_by_default_and_sets_exudyns_flag():
-    assert IntegratorSettings(step=1e-4).jacobian_every_step is False
+def test_jacobian_every_step_defaults_to_the_models_and_sets_exudyns_flag(models_dir):
+    assert IntegratorSettings(step=1e-4).jacobian_every_step is None
+    jeffcott = rotormbs.load_model(models_dir / "jeffcott.toml")
+    assert newton_defaults(jeffcott)[2] is False
     assert not simulation_settings(0.01, 1e-4).timeIntegration.newton \
         .modifiedNewtonJacUpdatePerStep
     assert simulation_settings(0.01, 1e-4, jacobian_every_step=True).timeIntegration.newton \

@@ -26,6 +26,7 @@ from ..profiles import SpeedProfile
 from .drive import follow_profile
 from .journal import bound_check, start_at_equilibrium
 from .options import MultibodyOptions
+from .predictor import solve_dynamic
 from .settings import (
     IDENTIFICATION_SPECTRAL_RADIUS,
     IntegratorSettings,
@@ -281,16 +282,18 @@ def simulate_runup(
     if rotor.journals:
         start_at_equilibrium(rotor, speed0)
     given_start = set_start_accelerations(rotor, speed0)
-    tolerance, modified = newton_defaults(model, rotor.options.beam_nodes)
+    tolerance, modified, every_step = newton_defaults(model, rotor.options.beam_nodes)
     if settings.relative_tolerance is not None:
         tolerance = settings.relative_tolerance
     if settings.modified_newton is not None:
         modified = settings.modified_newton
+    if settings.jacobian_every_step is not None:
+        every_step = settings.jacobian_every_step
     simulation = simulation_settings(
         duration, settings.step,
         spectral_radius=settings.spectral_radius_for(rotor.options),
         relative_tolerance=tolerance, absolute_tolerance=settings.absolute_tolerance,
-        modified_newton=modified, jacobian_every_step=settings.jacobian_every_step,
+        modified_newton=modified, jacobian_every_step=every_step,
         numerical_jacobian=settings.numerical_jacobian,
         newton_contractivity=settings.newton_contractivity,
         max_modified_newton_iterations=settings.max_modified_newton_iterations,
@@ -314,7 +317,8 @@ def simulate_runup(
     start = time.perf_counter()
     message = ""
     try:
-        finished = mbs.SolveDynamic(simulation)
+        solve_dynamic(rotor, simulation, settings.turned_blade_start)
+        finished = True
     except Exception as err:  # Exudyn raises plain exceptions when Newton fails for good
         finished, message = False, f"solver failed: {str(err).splitlines()[0][:200]}"
     finally:

@@ -186,7 +186,7 @@ class IntegratorSettings:
         Keep the Jacobian while Newton converges (True) or update it every iteration.
     jacobian_every_step
         With modified Newton, a new Jacobian at the start of every step
-        (:func:`simulation_settings`); off by default.
+        (:func:`simulation_settings`); None: :func:`newton_defaults` of the model.
     newton_contractivity, max_modified_newton_iterations, adapt_initial_residual, adaptive_step
         Modified Newton's convergence controls and the step reduction after a failed step
         (:func:`simulation_settings`); None and True keep Exudyn's defaults (0.5, 8, on, on).
@@ -203,6 +203,11 @@ class IntegratorSettings:
     timers
         Switch on Exudyn's solver timers (:func:`simulation_settings`); the run-up then
         reports where its time went (``RunupResult.time_split``). Off by default.
+    turned_blade_start
+        Start each step's Newton iteration with the blade rows turned rigidly with the
+        rotor (:mod:`rotormbs.mbs.predictor`; blade rows on Lie-group nodes only): the same
+        solution in fewer iterations. On by default; off starts them where Exudyn's
+        generalised-alpha does.
 
     Measured (Exudyn 1.13.6, CPU time, one process, run-ups' spectral radius 0.5): the
     pump from 30,000 to 36,000 rpm in 0.02 s (500 steps of 40 us, full Newton at 1e-8)
@@ -224,7 +229,7 @@ class IntegratorSettings:
     relative_tolerance: float | None = None
     absolute_tolerance: float = 1e-4
     modified_newton: bool | None = None
-    jacobian_every_step: bool = False
+    jacobian_every_step: bool | None = None
     newton_contractivity: float | None = None
     max_modified_newton_iterations: int | None = None
     adapt_initial_residual: bool = True
@@ -233,6 +238,7 @@ class IntegratorSettings:
     sparse_solver: bool = True
     jacobian_shortcuts: bool = True
     timers: bool = False
+    turned_blade_start: bool = True
 
     def __post_init__(self):
         if not self.step > 0:
@@ -258,18 +264,27 @@ def quiet_allocation_check() -> None:
     exudyn.solver.solverCheckMemoryAllocationsThreshold = float("inf")
 
 
-def newton_defaults(model: RotorModel, beam_nodes: str = "euler") -> tuple[float, bool]:
-    """Newton's relative tolerance and whether to use modified Newton, for ``model`` on
+def newton_defaults(model: RotorModel,
+                    beam_nodes: str = "euler") -> tuple[float, bool, bool]:
+    """Newton's relative tolerance, whether to use modified Newton and whether modified
+    Newton takes a new Jacobian at the start of every step, for ``model`` on
     ``beam_nodes`` (:class:`~rotormbs.mbs.options.MultibodyOptions`).
 
     Rotors without blades: 1e-6 and modified Newton (fastest, measured; 1e-8 costs 15 %
     on the Friswell and Jeffcott run-ups for identical orbits). With blade rows on
-    Lie-group nodes: 1e-8 and modified Newton; there every Newton variant gives full
+    Lie-group nodes: modified Newton with a Jacobian at the start of every step, at 1e-7:
+    the blades start each step at the rotor's rigid turn (:mod:`rotormbs.mbs.predictor`),
+    where the residual is about a tenth of the solver's own start's, so 1e-7 stops Newton
+    at the absolute residual 1e-8 stopped it at before; one Jacobian then carries the step
+    in about 3 iterations (one kept over steps, turned by the spin since, takes twice as
+    many; ``docs/notes/runup_time_split.md``). Every Newton variant there gives full
     Newton's peaks (pump from 30,000 to 36,000 rpm at 40 us: orbit to 1e-6, blade tip to
     1e-4, far inside the step's own error of 1.6e-3 and 1.6e-2 against a 1/160-revolution
-    reference) for 0.65 of full Newton's CPU, 7.7 iterations on one Jacobian per step
-    against 4.0 Jacobians (``docs/notes/rotation_parametrisation.md``, "Newton on the
-    pump"), and the balanced pump at 36,000 rpm stays centred to 5e-11 m. With blade rows
+    reference; ``docs/notes/rotation_parametrisation.md``, "Newton on the pump"), and the
+    balanced pump stays centred (3e-13 m over 600 steps at 36,000 rpm; on the bladed test
+    rotor at 2000 rad/s and 0.2 rad per step 3e-11 m, 1.6e-12 at 1e-8, flat over 1000
+    steps, where plain modified Newton at 1e-8 from the solver's start grew from 2e-13 to
+    1e-11 m in 10.0 iterations per step against 3.1). With blade rows
     on Euler-parameter nodes: 1e-8 and full Newton (there modified Newton lands
     elsewhere: orbit peak +1.2 % and tip -1.1 % off full Newton's at the same step). The
     blades' axial and lag modes (10-30 kHz) under centrifugal load collect the error a
@@ -286,10 +301,12 @@ def newton_defaults(model: RotorModel, beam_nodes: str = "euler") -> tuple[float
     cost the same.
     """
     if model.blade_rows:
-        return 1e-8, beam_nodes == "lie_group"
+        if beam_nodes == "lie_group":
+            return 1e-7, True, True
+        return 1e-8, False, False
     if model.has_journal_bearings:
-        return 1e-9, False
-    return 1e-6, True
+        return 1e-9, False, False
+    return 1e-6, True, False
 
 
 def simulation_settings(

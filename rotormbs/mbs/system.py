@@ -79,6 +79,9 @@ class MultibodyRotor:
         tip node sensor), rows in model order, groups at their angles
         (:func:`~rotormbs.mbs.blades.add_blade_row`); the first group's are those of
         ``blade_sensors``.
+    blade_rows_nodes
+        Per blade row, the (root node, tip node) of every group's beam, nodes numbered
+        consecutively from root to tip (:func:`~rotormbs.mbs.blades.add_blade_row`).
     touchdown
         The touchdown bearings' items (:class:`~rotormbs.mbs.touchdown.TouchdownHandles`).
     journals
@@ -108,6 +111,7 @@ class MultibodyRotor:
     turbo_node_rotation_sensors: list[int] = field(default_factory=list)
     blade_sensors: list[tuple[str, int, int]] = field(default_factory=list)
     blade_group_sensors: list[tuple[int, int, int, int]] = field(default_factory=list)
+    blade_rows_nodes: list[list[tuple[int, int]]] = field(default_factory=list)
     touchdown: list[TouchdownHandles] = field(default_factory=list)
     journals: list[JournalHandles] = field(default_factory=list)
     speed_tables: list[SpeedTableBearing] = field(default_factory=list)
@@ -225,7 +229,7 @@ def build_multibody(
                            mbs=mbs, bodies={"shaft": shaft}, ground=ground,
                            polar_inertia=rotor_polar_inertia(model))
 
-    blade_ends = []  # per row, (root node, tip node) of every group
+    blade_ends = rotor.blade_rows_nodes  # per row, (root node, tip node) of every group
     if model.turbo is not None:
         turbo_model = model.turbo
         turbo_interfaces = ([(j.turbo_position, True) for j in model.joints]
