@@ -120,9 +120,8 @@ def pump_run(duration: float) -> None:
     """The pump rotor (``models/mstmp.toml``: shaft, bolted turbo, 4 x 8 blade beams, two
     filtered AMBs) from rest to the rated 36,000 rpm. ROSS has no turbo joint, blade rows
     or filtered AMBs, so there is no side-by-side run. The default 0.02 s is a quick look
-    (a far steeper ramp than the README's 1.5 s): 5.5 full-Newton iterations and Jacobians
-    per step, 37 % of the time in the sparse factorisation and 39 % in the Jacobian
-    (docs/notes/runup_time_split.md)."""
+    (a far steeper ramp than the README's 1.5 s); its split on the bladed rotors' settings
+    is in docs/notes/runup_time_split.md."""
     model = rotormbs.load_model(ROOT / "models" / "mstmp.toml")
     top = rotormbs.rpm_to_rad_s(36000.0)
     profile = SpeedProfile(kind="ramp", final_speed=top, ramp_time=duration)

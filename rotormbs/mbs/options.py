@@ -23,11 +23,12 @@ def default_beam_nodes(model) -> str:
     Measured (``docs/notes/rotation_parametrisation.md``, section 5): on the pump
     (``models/mstmp.toml``) from 30,000 to 36,000 rpm at the README run-up's step (40 us),
     against a 1/160-revolution reference, Lie-group nodes with their run-up settings
-    (spectral radius 0.9, modified Newton at 1e-8) are off by -1.6e-3 in the peak orbit and
-    -1.6e-2 in the peak blade-tip flap, where Euler parameters with theirs (0.5, full
-    Newton) are off by -1.8e-2 and -3.1e-2 (``benchmarks/bench_runup.py``'s pump case, idle:
-    39.8 steps/s on Lie-group nodes against 24.5 on Euler parameters); the balanced pump
-    started at 36,000 rpm stays centred to 5e-11 m (Euler parameters 6.5e-10 m). On rotors
+    (spectral radius 0.9, the blades' turned start of Newton, modified Newton with a
+    Jacobian every step at 1e-7) are off by -1.6e-3 in the peak orbit and -1.6e-2 in the
+    peak blade-tip flap, where Euler parameters with theirs (0.5, full Newton) are off by
+    -1.8e-2 and -3.1e-2 (``benchmarks/bench_runup.py``'s pump case, idle: 56.7 steps/s on
+    Lie-group nodes against 24.5 on Euler parameters); the balanced pump started at 36,000
+    rpm stays centred to 3e-13 m (Euler parameters 6.5e-10 m). On rotors
     without blades the node types cost the same for the same run-up (Friswell: 9.0 against
     8.7 s, peaks within 6e-4 of each other), and every committed report of those rotors,
     the drops' step rules included, is measured on Euler parameters.

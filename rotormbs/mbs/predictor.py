@@ -14,7 +14,7 @@ and every iteration moves them by :math:`\Delta q`, the velocities by :math:`\ga
 radius r accelerates by :math:`\Omega^2 r` towards the axis, so :math:`q^{(0)}` misses the
 circle by about :math:`h^2 \beta (1 - a^{(0)}/\dot v_n)\, \Omega^2 r`, a fraction
 :math:`0.25 (\Omega h)^2` of the radius with spectral radius 0.9: at the pump's 36,000 rpm
-and 1/40 revolution per step (:math:`\Omega h` = 0.157 rad) that is half a millimetre at
+and 40 us steps (:math:`\Omega h` = 0.151 rad) that is half a millimetre at
 the tips, beside elements of a few millimetres, while the blade nodes' rotation
 coordinates (body-fixed angular velocities, constant in a steady spin) start right. The
 blades start the step strained by that mismatch, the Jacobian taken there is not the one
@@ -34,7 +34,7 @@ displacement keeps the solver's start. It is one more Newton-like move
 and their solution are those of the plain start: only the start of the iteration moves
 (the solution is the same to Newton's tolerance). Measured on the pump at a constant 36,000
 rpm (balanced, 100 steps of 40 us, modified Newton with a Jacobian every step, relative
-tolerance 1e-8): 3.06 iterations per step against 5.12, the residual at the start ten
+tolerance 1e-8): 3.14 iterations per step against 5.12, the residual at the start ten
 times smaller, the second iteration on the same Jacobian contracting by 6e-4 to 1e-3; the
 balanced rotor's orbit 1e-15 m either way (``docs/notes/runup_time_split.md``).
 
