@@ -62,7 +62,7 @@ def test_runup_peak_converges_to_critical_speed():
 @pytest.mark.parametrize("name, extra", [
     ("friswell_5_9_1", []),
     ("jeffcott", []),
-    ("mstmp", ["--speeds-rpm", "0:36000:3", "--jobs", "2"]),  # 41 min on 2 cores
+    ("mstmp", ["--speeds-rpm", "0:36000:3", "--jobs", "2"]),  # 20 min on 2 cores
     ("journal_rotor", ["--jobs", "2"]),  # committed from one process: the same numbers
 ])
 def test_committed_report_regenerates(tmp_path, name, extra):
