@@ -139,8 +139,8 @@ def test_pump_unbalance_orbit_at_speed_with_every_formulation(pump, shaft, turbo
     after 0.1 s (six decay times of the AMB modes) the orbit at the turbo flange has the
     linear steady unbalance response's semi-axes within 2 % (measured, x and y, on the
     default Lie-group beam nodes: beam/beam -0.17 / -0.20 % (spectral radius 0.9), FFRF
-    shaft and beam turbo +0.67 / -0.11 %, beam shaft and FFRF turbo +0.11 / -0.54 %, FFRF
-    shaft and turbo -0.02 / +1.70 % (0.5); on Euler-parameter nodes, all with 0.5, +0.03 /
+    shaft and beam turbo +0.78 / -0.02 %, beam shaft and FFRF turbo +0.11 / -0.54 %, FFRF
+    shaft and turbo -0.24 / +1.66 % (0.5); on Euler-parameter nodes, all with 0.5, +0.03 /
     +0.47, +0.56 / +1.01, -0.60 / +0.04 and -0.01 / +1.54 %). With a spectral radius of
     0.9 in the same steps the FFRF turbo grew (+15 % with a beam shaft, 150 times with an
     FFRF shaft; Euler-parameter nodes): the step limit of :mod:`rotormbs.mbs.settings`."""
@@ -189,7 +189,7 @@ def test_blade_groups_add_no_unbalance(pump):
     and the coaxial turbo must not whirl by themselves. Over 200 steps (4.8 revolutions)
     the largest orbit stays below 1e-3 of the orbit the model's
     G 2.5 unbalance gives in steady state at that speed (linear model, 1e-6 m); measured
-    about 5e-11 m."""
+    2.2e-13 m."""
     import dataclasses
 
     from rotormbs.mbs.runup import IntegratorSettings, simulate_runup

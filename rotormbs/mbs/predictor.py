@@ -20,8 +20,8 @@ coordinates (body-fixed angular velocities, constant in a steady spin) start rig
 blades start the step strained by that mismatch, the Jacobian taken there is not the one
 at the solution, and Newton on that Jacobian contracts the residual only by 0.03-0.08 per
 iteration (about :math:`2 (\Omega h)^2`: 0.003 at 9,000 rpm, 0.013 at 18,000 rpm or half
-the step), so the pump needed 5.2 iterations per step with a Jacobian every step and 7 to
-9 with one kept over steps.
+the step), so from that start the pump takes 5.2 iterations per step with a Jacobian every
+step and 7 to 9 with one kept over steps.
 
 :class:`BladePredictor` starts the blade nodes where the rotor's rigid turn puts them: each
 row's nodes turned about the row's centre c (the mean of its root nodes, which for two or
