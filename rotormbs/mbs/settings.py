@@ -219,9 +219,10 @@ class IntegratorSettings:
     Euler-parameter nodes its blade-tip peak came out 0.8-1.1 % off full Newton's at the
     same step whatever the tolerance, so it does not converge to the same solution there
     (inside the step's own error against a converged reference, but a different answer);
-    on Lie-group nodes every variant gives full Newton's peaks to 1e-4, and plain modified
-    Newton at 1e-8 is the bladed rotors' default there (:func:`newton_defaults`,
-    ``docs/notes/rotation_parametrisation.md``, "Newton on the pump").
+    on Lie-group nodes every variant gives full Newton's peaks to 1e-4, and modified Newton
+    with a Jacobian every step at 1e-7, from the blades' turned start, is the bladed rotors'
+    default there (:func:`newton_defaults`, ``docs/notes/rotation_parametrisation.md``,
+    "Newton on the pump with the blades' turned start").
     """
 
     step: float
