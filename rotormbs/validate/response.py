@@ -86,9 +86,12 @@ def measured_peak(omegas, measured, i: int, frequency_tolerance: float) -> int:
     largest ``|measured|`` within ``frequency_tolerance`` (relative) of that frequency.
     A search over 8 bins either side, narrower than the tolerance, took a point on the
     flank of the pump's 572 Hz peak at 36,000 rpm on Lie-group nodes, which lies 0.9 %
-    below the linear one (the nearby backward mode's identified pole 0.09 % below its
-    linear one: not explained yet), and compared magnitude and phase there, 23 % and 36
-    degrees off, instead of at the peak (2.3 % and 3 degrees)."""
+    below the linear one, and compared magnitude and phase there, 23 % and 36 degrees off,
+    instead of at the peak (2.9 % and 3 degrees). That 0.9 % is the transient's step, not
+    the rotor: at 1/40 revolution (0.15 rad per step for that mode) generalised-alpha's
+    frequency error puts the peak low, and with half the step it lies 0.22 % below (a
+    quarter: second order; the mode's pole, identified from a transient at a third of the
+    step, is within 0.09 %; docs/notes/rotation_parametrisation.md)."""
     omegas = np.asarray(omegas, dtype=float)
     band = np.flatnonzero(np.abs(omegas - omegas[i]) <= frequency_tolerance * omegas[i])
     return int(band[np.argmax(np.abs(np.asarray(measured)[band]))])
