@@ -50,3 +50,14 @@ def test_jacobian_every_step_computes_at_least_one_jacobian_per_step(models_dir)
     # Both converge to the same orbit: measured 4.8e-7 apart at 1e-10, against 1.8e-4 at
     # Newton's default 1e-6 (the tolerance, not the Jacobian's age, sets the difference).
     assert fresh.orbit_radius.max() == pytest.approx(kept.orbit_radius.max(), rel=1e-5)
+
+
+def test_a_runs_newton_settings_are_the_models_unless_given(models_dir):
+    """``IntegratorSettings.newton_for``: each of tolerance, modified Newton and a Jacobian
+    every step is the one given, else :func:`newton_defaults`' for the model and nodes."""
+    pump = rotormbs.load_model(models_dir / "mstmp.toml")
+    assert IntegratorSettings(step=4e-5).newton_for(pump, "lie_group") == \
+        newton_defaults(pump, "lie_group") == (1e-7, True, True)
+    given = IntegratorSettings(step=4e-5, relative_tolerance=1e-9, modified_newton=False,
+                               jacobian_every_step=False)
+    assert given.newton_for(pump, "lie_group") == (1e-9, False, False)

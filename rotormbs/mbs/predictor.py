@@ -80,6 +80,7 @@ class BladePredictor:
                               for node in range(root, tip + 1)])
             self._rows.append((roots, nodes, len(groups) >= 2))
         self._reference = reference
+        self._current = exu.ConfigurationType.Current
         self._solver = None
         self._settings = None
 
@@ -112,9 +113,7 @@ class BladePredictor:
         if not initial:
             self._solver_update(False)
             return
-        import exudyn as exu
-
-        current = exu.ConfigurationType.Current
+        current = self._current
         data = mbs.systemData
         h = solver.it.currentStepSize
         alpha_f, alpha_m = solver.alphaF, solver.alphaM

@@ -30,7 +30,6 @@ from .predictor import solve_dynamic
 from .settings import (
     IDENTIFICATION_SPECTRAL_RADIUS,
     IntegratorSettings,
-    newton_defaults,
     quiet_allocation_check,
     simulation_settings,
 )
@@ -282,13 +281,7 @@ def simulate_runup(
     if rotor.journals:
         start_at_equilibrium(rotor, speed0)
     given_start = set_start_accelerations(rotor, speed0)
-    tolerance, modified, every_step = newton_defaults(model, rotor.options.beam_nodes)
-    if settings.relative_tolerance is not None:
-        tolerance = settings.relative_tolerance
-    if settings.modified_newton is not None:
-        modified = settings.modified_newton
-    if settings.jacobian_every_step is not None:
-        every_step = settings.jacobian_every_step
+    tolerance, modified, every_step = settings.newton_for(model, rotor.options.beam_nodes)
     simulation = simulation_settings(
         duration, settings.step,
         spectral_radius=settings.spectral_radius_for(rotor.options),
@@ -318,9 +311,8 @@ def simulate_runup(
     message = ""
     try:
         solve_dynamic(rotor, simulation, settings.turned_blade_start)
-        finished = True
     except Exception as err:  # Exudyn raises plain exceptions when Newton fails for good
-        finished, message = False, f"solver failed: {str(err).splitlines()[0][:200]}"
+        message = f"solver failed: {str(err).splitlines()[0][:200]}"
     finally:
         if in_main_thread:
             signal.signal(signal.SIGINT, previous)
@@ -335,8 +327,6 @@ def simulate_runup(
         # Exudyn still takes the step whose pre-step function said stop: cut it off, so
         # that the files end at the step the reason names
         until, message = stop["bound"]
-    elif not finished and not message:
-        message = "solver stopped before the end time"
     return _collect(rotor, profile, settings.step, wall, complete=not message, message=message,
                     until=until)
 

@@ -245,6 +245,14 @@ class IntegratorSettings:
         if not self.step > 0:
             raise AnalysisError(f"step must be positive, got {self.step:g} s")
 
+    def newton_for(self, model: RotorModel, beam_nodes: str) -> tuple[float, bool, bool]:
+        """Newton's relative tolerance, modified Newton and a Jacobian every step for a run
+        of ``model`` on ``beam_nodes``: each one given, else :func:`newton_defaults`'."""
+        tolerance, modified, every_step = newton_defaults(model, beam_nodes)
+        return (tolerance if self.relative_tolerance is None else self.relative_tolerance,
+                modified if self.modified_newton is None else self.modified_newton,
+                every_step if self.jacobian_every_step is None else self.jacobian_every_step)
+
     def spectral_radius_for(self, options) -> float:
         """The spectral radius of a run with multibody ``options`` (resolved for the
         model): the one given, else :func:`runup_spectral_radius`."""
