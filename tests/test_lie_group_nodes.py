@@ -186,12 +186,14 @@ def test_balanced_bladed_rotor_started_at_speed_stays_centred_on_lie_group_nodes
 
 
 def test_bladed_rotors_default_to_lie_group_nodes_and_their_settings():
-    """The per-model choice (``docs/notes/rotation_parametrisation.md``, section 5): rotors
-    with blade rows on Lie-group nodes with spectral radius 0.9 (0.5 with an FFRF body,
-    whose frame is an Euler-parameter node) and modified Newton at 1e-7 with a Jacobian
-    at the start of every step; the others on
-    Euler parameters with 0.5; a given node type is kept. The step limit with 0.9 is
-    0.45 rad per step on all-beam Lie-group rotors (0.11 otherwise)."""
+    """The per-model choice (``docs/notes/rotation_parametrisation.md``, section 5, and
+    ``docs/notes/runup_time_split.md``, "Lie-group nodes for the beam rotors"): every rotor
+    but a journal-bearing one on Lie-group nodes with spectral radius 0.9 (0.5 with an FFRF
+    body, whose frame is an Euler-parameter node) and modified Newton with a Jacobian at
+    the start of every step (at 1e-7 with blade rows, 1e-6 without); journal-bearing
+    rotors on Euler parameters with 0.5 and full Newton at 1e-9; a given node type is
+    kept. The step limit with 0.9 is 0.45 rad per step on all-beam Lie-group rotors (0.11
+    otherwise)."""
     from rotormbs.mbs.settings import (
         IntegratorSettings,
         check_rotation_per_step,
@@ -205,15 +207,22 @@ def test_bladed_rotors_default_to_lie_group_nodes_and_their_settings():
     friswell = rotormbs.load_model(models / "friswell_runup.toml")
     chosen = MultibodyOptions().for_model(pump)
     assert chosen.beam_nodes == "lie_group" and chosen.lie_group_beams
-    assert MultibodyOptions().for_model(friswell).beam_nodes == "euler"
+    journal = rotormbs.load_model(models / "journal_rotor.toml")
+    assert MultibodyOptions().for_model(friswell).beam_nodes == "lie_group"
+    assert MultibodyOptions().for_model(journal).beam_nodes == "euler"
     assert MultibodyOptions(beam_nodes="euler").for_model(pump).beam_nodes == "euler"
     assert runup_spectral_radius(chosen) == 0.9
     assert IntegratorSettings(step=4e-5).spectral_radius_for(chosen) == 0.9
     assert IntegratorSettings(step=4e-5, spectral_radius=0.5).spectral_radius_for(chosen) == 0.5
     assert runup_spectral_radius(MultibodyOptions(turbo="ffrf").for_model(pump)) == 0.5
-    assert runup_spectral_radius(MultibodyOptions().for_model(friswell)) == 0.5
+    assert runup_spectral_radius(MultibodyOptions().for_model(friswell)) == 0.9
+    assert runup_spectral_radius(MultibodyOptions().for_model(journal)) == 0.5
+    assert runup_spectral_radius(MultibodyOptions(beam_nodes="euler").for_model(friswell)) == 0.5
     assert newton_defaults(pump, "lie_group") == (1e-7, True, True)
     assert newton_defaults(pump, "euler") == (1e-8, False, False)
+    assert newton_defaults(friswell, "lie_group") == (1e-6, True, True)
+    assert newton_defaults(friswell, "euler") == (1e-6, True, False)
+    assert newton_defaults(journal, "euler") == (1e-9, False, False)
     assert largest_rotation_per_step(0.9, lie_group_beams=True) == 0.45
     assert largest_rotation_per_step(0.9) == 0.11
     check_rotation_per_step(3770.0, 4e-5, 0.9, lie_group_beams=True)

@@ -141,7 +141,7 @@ def test_runup_cli_with_ffrf_shaft(tmp_path):
     summary = json.loads((out / "runup.json").read_text())
     assert summary["complete"] is True and summary["shaft"] == "ffrf"
     replay = " ".join((out / "replay.py").read_text().split())
-    assert "MultibodyOptions(shaft='ffrf', turbo='beam', beam_nodes='euler')" in replay
+    assert "MultibodyOptions(shaft='ffrf', turbo='beam', beam_nodes='lie_group')" in replay
     data = np.load(out / "runup.npz")
     assert data["x_m"].shape == (len(data["time_s"]), len(data["station_z_m"]))
 

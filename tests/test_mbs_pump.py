@@ -228,9 +228,9 @@ def test_bending_and_blade_row_modes_at_rated_speed_match_linear(pump):
 
 
 def _bladeless_orbit(pump, rotation_per_step, spectral_radius, turbo="beam"):
-    """Largest orbit (m) at the turbo flange of the pump without blade rows, spinning at a
-    constant 36,000 rpm from t = 0 for 0.02 s, over the first half and over the last
-    quarter, and its linear steady orbit."""
+    """Largest orbit (m) at the turbo flange of the pump without blade rows, on
+    Euler-parameter beam nodes, spinning at a constant 36,000 rpm from t = 0 for 0.02 s,
+    over the first half and over the last quarter, and its linear steady orbit."""
     import dataclasses
 
     from rotormbs.mbs.options import MultibodyOptions
@@ -243,7 +243,8 @@ def _bladeless_orbit(pump, rotation_per_step, spectral_radius, turbo="beam"):
         model, profile, 0.02, IntegratorSettings(step=rotation_per_step / speed,
                                                  spectral_radius=spectral_radius),
         stations=(station,), progress=False,
-        options=MultibodyOptions(turbo=turbo, ffrf_circumferential_divisions=12))
+        options=MultibodyOptions(turbo=turbo, ffrf_circumferential_divisions=12,
+                                 beam_nodes="euler"))
     k = int(np.argmin(np.abs(result.stations - station)))
     linear = rotormbs.unbalance_response(model, [speed], station).major_semi_axis[0]
     radius = result.orbit_radius[:, k]
@@ -253,8 +254,9 @@ def _bladeless_orbit(pump, rotation_per_step, spectral_radius, turbo="beam"):
 
 @pytest.mark.exudyn
 def test_runup_spectral_radius_is_stable_at_twice_the_default_rotation_per_step(pump):
-    """Why the run-ups on Euler-parameter beam nodes (rotors without blade rows, as here)
-    integrate with a spectral radius of 0.5 (:mod:`rotormbs.mbs.settings`):
+    """Why the run-ups on Euler-parameter beam nodes (journal-bearing rotors, or any rotor
+    asked for them; the pump without blade rows here) integrate with a spectral radius of
+    0.5 (:mod:`rotormbs.mbs.settings`):
     at 0.30 rad per step (its stated limit, about twice the default step's 0.157 rad) the
     start-up transient of the pump's orbit (10 times the linear steady orbit of 1.06e-6 m
     in the first 10 ms) decays (measured over the last 5 ms: 4.7e-6 m), while with 0.9 it

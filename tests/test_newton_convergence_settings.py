@@ -9,6 +9,7 @@ import math
 import pytest
 
 import rotormbs
+from rotormbs.mbs.options import MultibodyOptions
 from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
 from rotormbs.mbs.settings import simulation_settings
 from rotormbs.profiles import SpeedProfile
@@ -41,8 +42,9 @@ def test_defaults_keep_exudyns_values_and_each_field_sets_its_flag():
 
 
 def test_a_stricter_contractivity_updates_the_jacobian_more_often(models_dir):
-    """The Jeffcott rotor, 100 steps of 1/40 revolution from rest towards 3000 rpm at the
-    run-ups' default Newton (modified, 1e-6). Exudyn updates the Jacobian when an iteration
+    """The Jeffcott rotor on Euler-parameter nodes (where modified Newton keeps its Jacobian
+    over steps), 100 steps of 1/40 revolution from rest towards 3000 rpm at the
+    run-ups' default Newton there (modified, 1e-6). Exudyn updates the Jacobian when an iteration
     (from the third on) cuts the residual by less than the contractivity, so 0.1 asks for
     more Jacobians than the default 0.5 and fewer iterations (benchmarks/bench_newton.py
     over 0.1 s: 1.63 against 0.77 Jacobians, 5.78 against 7.74 iterations per step)."""
@@ -53,7 +55,7 @@ def test_a_stricter_contractivity_updates_the_jacobian_more_often(models_dir):
 
     def run(**fields):
         return simulate_runup(model, profile, 100 * step, IntegratorSettings(step=step, **fields),
-                              progress=False)
+                              progress=False, options=MultibodyOptions(beam_nodes="euler"))
 
     default, strict = run(), run(newton_contractivity=0.1)
     assert strict.jacobians_per_step > 1.3 * default.jacobians_per_step
@@ -65,7 +67,8 @@ def test_a_stricter_contractivity_updates_the_jacobian_more_often(models_dir):
 
 def test_numerical_jacobian_reaches_the_solver_and_changes_no_result(models_dir):
     """``IntegratorSettings.numerical_jacobian`` (off by default, Exudyn's default too): the
-    Friswell run-up rotor at a constant 10 rad/s, 40 steps of 375 us, full Newton, converges
+    Friswell run-up rotor on Euler-parameter nodes at a constant 10 rad/s, 40 steps of 375 us,
+    full Newton, converges
     to the same orbit (within Newton's tolerance) in fewer iterations with the ODE2
     Jacobian by finite differences than with the items' analytic Jacobians
     (benchmarks/bench_jacobian_consistency.py over 0.1 s: 2.01 against 3.01 per step)."""
@@ -82,7 +85,7 @@ def test_numerical_jacobian_reaches_the_solver_and_changes_no_result(models_dir)
         return simulate_runup(model, profile, 40 * 0.000375,
                               IntegratorSettings(step=0.000375, modified_newton=False,
                                                  numerical_jacobian=numerical),
-                              progress=False)
+                              progress=False, options=MultibodyOptions(beam_nodes="euler"))
 
     analytic, numerical = run(False), run(True)
     assert numerical.newton_iterations_per_step < analytic.newton_iterations_per_step

@@ -18,7 +18,8 @@ BEAM_NODES = ("euler", "lie_group")
 
 def default_beam_nodes(model) -> str:
     """The beam nodes of ``model``'s multibody runs when the options leave them open:
-    ``"lie_group"`` for rotors with blade rows, ``"euler"`` for the others.
+    ``"lie_group"``, except ``"euler"`` for rotors with journal bearings (their full Newton
+    at 1e-9 and the film's start at equilibrium are measured on Euler parameters only).
 
     Measured (``docs/notes/rotation_parametrisation.md``, section 5): on the pump
     (``models/mstmp.toml``) from 30,000 to 36,000 rpm at the README run-up's step (40 us),
@@ -28,12 +29,13 @@ def default_beam_nodes(model) -> str:
     peak blade-tip flap, where Euler parameters with theirs (0.5, full Newton) are off by
     -1.8e-2 and -3.1e-2 (``benchmarks/bench_runup.py``'s pump case, idle: 56.7 steps/s on
     Lie-group nodes against 24.5 on Euler parameters); the balanced pump started at 36,000
-    rpm stays centred to 3e-13 m (Euler parameters 6.5e-10 m). On rotors
-    without blades the node types cost the same for the same run-up (Friswell: 9.0 against
-    8.7 s, peaks within 6e-4 of each other), and every committed report of those rotors,
-    the drops' step rules included, is measured on Euler parameters.
+    rpm stays centred to 3e-13 m (Euler parameters 6.5e-10 m). On the bladeless beam
+    rotors (``docs/notes/runup_time_split.md``, "Lie-group nodes for the beam rotors"):
+    the Friswell, Jeffcott and AMB rotor run-ups' peak orbits are -1.3e-3, -3.2e-3 and
+    -3.7e-3 off their step-converged values against -2.1e-3, -4.7e-3 and -4.8e-3 on Euler
+    parameters, in 2.9-3.2 Newton iterations per step against 7.0-7.6.
     """
-    return "lie_group" if model.blade_rows else "euler"
+    return "euler" if model.has_journal_bearings else "lie_group"
 
 
 def resolved_options(options, model) -> MultibodyOptions:

@@ -280,7 +280,13 @@ def newton_defaults(model: RotorModel,
     ``beam_nodes`` (:class:`~rotormbs.mbs.options.MultibodyOptions`).
 
     Rotors without blades: 1e-6 and modified Newton (fastest, measured; 1e-8 costs 15 %
-    on the Friswell and Jeffcott run-ups for identical orbits). With blade rows on
+    on the Friswell and Jeffcott run-ups for identical orbits), on Lie-group nodes with a
+    Jacobian at the start of every step: Newton there converges linearly, by about
+    Omega h / 2 per iteration (Exudyn's sparse path leaves out the rotations' tangent
+    operator), and a Jacobian kept over steps is turned by the spin since; one per step
+    carries the Friswell run-up in 2.90 iterations (5.83 with one kept), with a peak orbit
+    within 5e-8 of full Newton's at 1e-10 (``docs/notes/runup_time_split.md``, "Lie-group
+    nodes for the beam rotors"). With blade rows on
     Lie-group nodes: modified Newton with a Jacobian at the start of every step, at 1e-7:
     the blades start each step at the rotor's rigid turn (:mod:`rotormbs.mbs.predictor`),
     where the residual is about a tenth of the solver's own start's, so 1e-7 stops Newton
@@ -315,7 +321,7 @@ def newton_defaults(model: RotorModel,
         return 1e-8, False, False
     if model.has_journal_bearings:
         return 1e-9, False, False
-    return 1e-6, True, False
+    return 1e-6, True, beam_nodes == "lie_group"
 
 
 def simulation_settings(

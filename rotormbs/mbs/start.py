@@ -57,7 +57,7 @@ def set_start_accelerations(rotor, initial_speed: float) -> bool:
     (``simulation_settings(initial_accelerations=False)``)."""
     import exudyn as exu
 
-    if rotor.options.beam_nodes != "lie_group" or initial_speed == 0.0:
+    if not rotor.has_lie_group_nodes or initial_speed == 0.0:
         return False
     accelerations = start_accelerations(rotor, initial_speed)
     for configuration in (exu.ConfigurationType.Initial, exu.ConfigurationType.Current):

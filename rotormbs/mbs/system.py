@@ -122,6 +122,16 @@ class MultibodyRotor:
         """Formulation of the shaft body."""
         return self.bodies["shaft"].formulation
 
+    @property
+    def has_lie_group_nodes(self) -> bool:
+        """Whether any node is a ``NodeRigidBodyRotVecLG`` (geometrically exact beams on
+        ``beam_nodes="lie_group"``: a beam shaft, a beam turbo or blade rows); an FFRF
+        rotor without beams has none whatever ``beam_nodes`` says."""
+        if self.options.beam_nodes != "lie_group":
+            return False
+        return bool(self.blade_rows_nodes) or any(
+            body.formulation == "beam" for body in self.bodies.values())
+
     def set_bearing_speed(self, speed: float) -> None:
         """Set the speed tables' coefficients at ``speed`` (rad/s)."""
         for table in self.speed_tables:
