@@ -6,11 +6,15 @@
 The shaft is bench_linear's (2 m, 50 mm steel, bearings 1e7 N/m at both ends, a 20 kg disk
 at mid-span) with N elements. For each N it times a Campbell diagram of 6 modes at 50
 speeds (0-4000 rpm) with the dense LAPACK path and with the sparse ARPACK shift-invert path
-forced, and the bare work of each path alone (``scipy.linalg.eig`` of the prebuilt state
-matrices; sparse LU + ``scipy.sparse.linalg.eigs`` on the prebuilt pencils, with the
-Campbell's shift, mode count and tolerance). It prints per size the dense, sparse and bare
-seconds, the path ``EigenSolver()`` chooses and its ratio to that path's bare work, and
-ROSS's Campbell time and its ratio to ours where ROSS is found (as in ``bench_linear.py``).
+forced, with the automatic solver where the shaft (undamped, isotropic bearings) has the
+half-size real symmetric form of :mod:`rotormbs.linear.isotropic` ("isotropic", which
+``EigenSolver()`` takes wherever it would take the dense path), and the bare work of each
+path alone (``scipy.linalg.eig`` of the prebuilt state matrices; sparse LU +
+``scipy.sparse.linalg.eigs`` on the prebuilt pencils, with the Campbell's shift, mode count
+and tolerance; ``scipy.linalg.eigh`` of the prebuilt symmetric matrices for the wanted
+frequencies). It prints per size the dense, sparse, isotropic and bare seconds, the path
+``EigenSolver()`` chooses and its ratio to that path's bare work, and ROSS's Campbell time
+and its ratio to ours where ROSS is found (as in ``bench_linear.py``).
 
 BLAS runs on one thread (the script re-executes itself with ``OPENBLAS_NUM_THREADS=1``
 and the like unless they are set), so that the measurement does not depend on other work on
@@ -35,6 +39,7 @@ from bench_linear import find_ross_python, peer_description, run_ross, speeds
 import rotormbs
 from rotormbs.linear.assembly import assemble
 from rotormbs.linear.campbell import TRACKING_MARGIN
+from rotormbs.linear.isotropic import isotropic_form
 from rotormbs.linear.modal import EigenSolver, StateSpace
 from rotormbs.model import Bearing, Disk, Material, RotorModel, ShaftSection
 
@@ -63,6 +68,12 @@ def timed(work) -> float:
 def bare_dense(space: StateSpace, speed_list) -> callable:
     matrices = [space.dense_matrix(s) for s in speed_list]
     return lambda: [la.eig(a, check_finite=False) for a in matrices]
+
+
+def bare_isotropic(form, speed_list) -> callable:
+    matrices = [form.matrix(s)[0] for s in speed_list]
+    wanted = form.wanted(N_MODES + TRACKING_MARGIN)
+    return lambda: [la.eigh(r, subset_by_index=wanted, check_finite=False) for r in matrices]
 
 
 def bare_sparse(space: StateSpace, speed_list) -> callable:
@@ -96,14 +107,18 @@ def measure(elements: int, repeat: int, dense_full: int) -> dict:
         "bare_dense": bare_dense(dense_space, dense_speeds),
         "bare_sparse": bare_sparse(sparse_space, speed_list),
     }
+    dense_regime = EigenSolver().use_dense(dense_space.n_states, N_MODES + TRACKING_MARGIN)
+    form = isotropic_form(system) if dense_regime else None
+    if form is not None:  # what EigenSolver() takes there
+        works["isotropic"] = lambda: rotormbs.campbell(system, speed_list, N_MODES)
+        works["bare_isotropic"] = bare_isotropic(form, speed_list)
     best = dict.fromkeys(works, np.inf)
     for _ in range(1 if scaled else repeat):
         for name, work in works.items():
             best[name] = min(best[name], timed(work))
     best["dense"] *= scale
     best["bare_dense"] *= scale
-    chosen = ("dense" if EigenSolver().use_dense(dense_space.n_states, N_MODES + TRACKING_MARGIN)
-              else "sparse")
+    chosen = ("isotropic" if form is not None else "dense") if dense_regime else "sparse"
     return {"elements": elements, "system": system, "speeds": speed_list, "scaled": scaled,
             "chosen": chosen, **best}
 
@@ -131,8 +146,9 @@ def main() -> None:
           f"{ross_python or 'not found (ROSS columns skipped)'}")
     print(f"Campbell of {N_MODES} modes at {N_SPEEDS} speeds; EigenSolver() dense up to "
           f"{EigenSolver().dense_limit} states")
-    print(f"{'elements':>8} {'DOF':>5} {'dense s':>9} {'sparse s':>9} {'bare d s':>9} "
-          f"{'bare s s':>9} {'chosen':>7} {'/bare':>6} {'ROSS s':>8} {'ROSS/ours':>9}")
+    print(f"{'elements':>8} {'DOF':>5} {'dense s':>9} {'sparse s':>9} {'isotr. s':>9} "
+          f"{'bare d s':>9} {'bare s s':>9} {'bare i s':>9} {'chosen':>9} {'/bare':>6} "
+          f"{'ROSS s':>8} {'ROSS/ours':>9}")
     for elements in (int(n) for n in args.sizes.split(",")):
         row = measure(elements, args.repeat, args.dense_full)
         ours = row[row["chosen"]]
@@ -148,9 +164,12 @@ def main() -> None:
                 ross_text = (f"{ross['campbell_seconds']:8.2f} "
                              f"{ross['campbell_seconds'] / ours:9.0f}")
         mark = "~" if row["scaled"] else " "
+        isotropic = (f"{row['isotropic']:9.4f}", f"{row['bare_isotropic']:9.4f}") \
+            if "isotropic" in row else (f"{'-':>9}", f"{'-':>9}")
         print(f"{elements:8d} {row['system'].n_dofs:5d} {row['dense']:8.3f}{mark} "
-              f"{row['sparse']:9.3f} {row['bare_dense']:8.3f}{mark} {row['bare_sparse']:9.3f} "
-              f"{row['chosen']:>7} {ratio:6.2f} {ross_text}", flush=True)
+              f"{row['sparse']:9.3f} {isotropic[0]} {row['bare_dense']:8.3f}{mark} "
+              f"{row['bare_sparse']:9.3f} {isotropic[1]} {row['chosen']:>9} {ratio:6.2f} "
+              f"{ross_text}", flush=True)
 
 
 if __name__ == "__main__":

@@ -106,7 +106,13 @@ def test_extreme_model_values_are_model_errors(tmp_path, old, new, message):
      "too large or too small"),
 ])
 def test_overflow_in_an_analysis_is_an_analysis_error(tmp_path, old, new, analysis, message):
-    path = model_file(tmp_path, GOOD.replace(old, new))
+    text = GOOD.replace(old, new)
+    if new == "rho = 1e-300":
+        # one bearing made anisotropic: the undamped isotropic rotor's eigenvalues come from
+        # rotormbs.linear.isotropic, whose Cholesky factors keep this massless shaft's
+        # 1e150 rad/s modes finite; the general state matrix (M^-1 K) overflows
+        text = text.replace("kyy = 1e6", "kyy = 2e6", 1)
+    path = model_file(tmp_path, text)
     model = rotormbs.load_model(path)
     with pytest.raises(AnalysisError) as info:
         if analysis == "modal":

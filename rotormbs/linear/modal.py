@@ -20,6 +20,7 @@ from ..errors import AnalysisError, guard_numerics
 from ..model import RotorModel
 from .assembly import LinearSystem, assemble
 from .dofs import DOFS_PER_NODE, X, Y
+from .isotropic import isotropic_form
 
 WHIRL_KINDS = ("forward", "backward", "mixed")
 
@@ -53,8 +54,10 @@ class EigenSolver:
     ----------
     method
         ``"auto"`` (dense up to ``dense_limit`` first-order states, or when the wanted
-        modes are a large part of the spectrum; sparse otherwise), ``"dense"`` or
-        ``"sparse"``.
+        modes are a large part of the spectrum; sparse otherwise; where it would go dense,
+        an undamped isotropic rotor takes the half-size real symmetric form of
+        :mod:`rotormbs.linear.isotropic`, the same modes to round-off), ``"dense"`` (the
+        general state matrix, LAPACK ``geev``) or ``"sparse"``.
     dense_limit
         Largest first-order system solved densely by ``"auto"`` (default
         :data:`DENSE_STATE_LIMIT`).
@@ -190,10 +193,16 @@ class StateSpace:
         """Eigenvalues (1/s) and displacement parts of eigenvectors (free DOF) at a speed.
 
         Returns at least the ``n_wanted`` lowest oscillating modes when they exist; the
-        dense path returns all of them.
+        general dense path returns all of them, the isotropic form the ``n_wanted`` + 4
+        lowest forward and backward ones.
         """
         n = self.n_dofs
         if self.solver.use_dense(self.n_states, n_wanted):
+            if self.solver.method == "auto":
+                if not hasattr(self, "_isotropic"):
+                    self._isotropic = isotropic_form(self.system)
+                if self._isotropic is not None:
+                    return self._isotropic.eigen(speed_rad_s, n_wanted)
             values, vectors = la.eig(
                 self.dense_matrix(speed_rad_s), overwrite_a=True, check_finite=False
             )
