@@ -71,14 +71,22 @@ class IsotropicForm:
     mass_factor: np.ndarray
     gyroscopic: np.ndarray
     n_dofs: int
+    _factors: tuple | None = None
+
+    def __post_init__(self):
+        self.has_centrifugal = bool(np.any(self.centrifugal))
 
     def matrix(self, speed_rad_s: float) -> tuple[np.ndarray, np.ndarray]:
         r""":math:`R(\Omega)` (module docstring) at a speed (rad/s), and :math:`L_K`."""
         nc = len(self.plane1)
-        stiffness = self.stiffness + speed_rad_s**2 * self.centrifugal
-        lk = la.cholesky(stiffness, lower=True, check_finite=False)
-        coupling = la.solve_triangular(self.mass_factor, lk, lower=True,
-                                       check_finite=False)  # L_M^-1 L_K
+        if self._factors is None or self._factors[0] != speed_rad_s**2 * self.has_centrifugal:
+            stiffness = self.stiffness + speed_rad_s**2 * self.centrifugal
+            lk = la.cholesky(stiffness, lower=True, check_finite=False)
+            coupling = la.solve_triangular(self.mass_factor, lk, lower=True,
+                                           check_finite=False)  # L_M^-1 L_K
+            # without geometric stiffening both are the same at every speed
+            self._factors = (speed_rad_s**2 * self.has_centrifugal, lk, coupling)
+        _, lk, coupling = self._factors
         r = np.zeros((2 * nc, 2 * nc))
         r[:nc, nc:] = coupling.T
         r[nc:, :nc] = coupling
