@@ -128,7 +128,9 @@ def test_constant_speed_unbalance_matches_linear_response():
 
 def test_runup_cli_with_ffrf_shaft(tmp_path):
     """``rotormbs runup --shaft ffrf`` writes every output; the summary and the replay
-    script name the formulation, so the replay rebuilds the same system."""
+    script name the formulation, so the replay rebuilds the same system. Without beams the
+    rotor has no Lie-group node, so modified Newton keeps its Jacobian over steps (the
+    FFRF Jacobian is the expensive one) instead of the beam rotors' one every step."""
     from rotormbs.cli import main
 
     out = tmp_path / "run"
@@ -140,6 +142,7 @@ def test_runup_cli_with_ffrf_shaft(tmp_path):
         assert (out / name).stat().st_size > 0, name
     summary = json.loads((out / "runup.json").read_text())
     assert summary["complete"] is True and summary["shaft"] == "ffrf"
+    assert summary["jacobians_per_step"] < 0.5
     replay = " ".join((out / "replay.py").read_text().split())
     assert "MultibodyOptions(shaft='ffrf', turbo='beam', beam_nodes='lie_group')" in replay
     data = np.load(out / "runup.npz")

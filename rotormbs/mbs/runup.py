@@ -281,7 +281,11 @@ def simulate_runup(
     if rotor.journals:
         start_at_equilibrium(rotor, speed0)
     given_start = set_start_accelerations(rotor, speed0)
-    tolerance, modified, every_step = settings.newton_for(model, rotor.options.beam_nodes)
+    # by the nodes the rotor has: an FFRF rotor without beams has no Lie-group node, and its
+    # numerically differentiated FFRF Jacobian is better kept over steps (measured on the
+    # Jeffcott rotor's FFRF shaft: 8.9 s kept against 9.9 s with one every step)
+    nodes = "lie_group" if rotor.has_lie_group_nodes else "euler"
+    tolerance, modified, every_step = settings.newton_for(model, nodes)
     simulation = simulation_settings(
         duration, settings.step,
         spectral_radius=settings.spectral_radius_for(rotor.options),
