@@ -31,12 +31,13 @@ give the real mode shapes :math:`q = L_K^{-T} y_1`. One symmetric eigen-decompos
 the rotor's size n (``scipy.linalg.eigh``, only the wanted frequencies nearest zero)
 replaces the nonsymmetric one of the 2n states: the same eigenvalues to round-off
 (``tests/test_isotropic_eigen.py``: 1e-13 to 1.2e-11 relative). Measured per speed on the
-uniform shafts of ``benchmarks/bench_eigen_crossover.py`` (one BLAS thread, 10 modes): 4.3,
-4.9, 9.8 and 18 times faster than ``geev`` of the state matrix at 6, 12, 25 and 40
-elements. Above the dense path's size (:data:`~rotormbs.linear.modal.DENSE_STATE_LIMIT`)
-it is not used: there it agrees with the sparse shift-invert only to 1.4e-9 (50 elements)
-and 1.3e-8 (200 elements), the round-off of the stiffness's Cholesky factor growing with its
-condition number, and the sparse path is as fast from about 100 elements.
+uniform shafts of ``benchmarks/bench_eigen_crossover.py`` (one BLAS thread, 10 modes, two
+runs): 6.6-6.7, 4.9-5.0, 9.3-9.5 and 19 times faster than ``geev`` of the state matrix at
+6, 12, 25 and 40 elements. Above the dense path's size
+(:data:`~rotormbs.linear.modal.DENSE_STATE_LIMIT`) it is not used: there it agrees with
+the sparse shift-invert only to 1.4e-9 (50 elements) and 1.3e-8 (200 elements), the
+round-off of the stiffness's Cholesky factor growing with its condition number, and the
+sparse path is as fast from about 100 elements.
 
 :func:`isotropic_form` decides from the assembled matrices themselves (to round-off), so a
 model that is not isotropic goes the general way.
@@ -44,7 +45,7 @@ model that is not isotropic goes the general way.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg as la
@@ -71,22 +72,19 @@ class IsotropicForm:
     mass_factor: np.ndarray
     gyroscopic: np.ndarray
     n_dofs: int
-    _factors: tuple | None = None
-
-    def __post_init__(self):
-        self.has_centrifugal = bool(np.any(self.centrifugal))
+    _factors: tuple | None = field(default=None, init=False, repr=False)
 
     def matrix(self, speed_rad_s: float) -> tuple[np.ndarray, np.ndarray]:
         r""":math:`R(\Omega)` (module docstring) at a speed (rad/s), and :math:`L_K`."""
         nc = len(self.plane1)
-        if self._factors is None or self._factors[0] != speed_rad_s**2 * self.has_centrifugal:
+        if self._factors is None or self.centrifugal.any():
+            # without geometric stiffening both are the same at every speed: kept
             stiffness = self.stiffness + speed_rad_s**2 * self.centrifugal
             lk = la.cholesky(stiffness, lower=True, check_finite=False)
             coupling = la.solve_triangular(self.mass_factor, lk, lower=True,
                                            check_finite=False)  # L_M^-1 L_K
-            # without geometric stiffening both are the same at every speed
-            self._factors = (speed_rad_s**2 * self.has_centrifugal, lk, coupling)
-        _, lk, coupling = self._factors
+            self._factors = (lk, coupling)
+        lk, coupling = self._factors
         r = np.zeros((2 * nc, 2 * nc))
         r[:nc, nc:] = coupling.T
         r[nc:, :nc] = coupling
@@ -99,7 +97,8 @@ class IsotropicForm:
     def wanted(self, n_wanted: int) -> tuple[int, int]:
         """``subset_by_index`` of ``scipy.linalg.eigh`` on :meth:`matrix`: the ``n_wanted``
         + 4 backward and forward frequencies nearest zero (R has as many negative as
-        positive eigenvalues, one per DOF of the half-size form)."""
+        positive eigenvalues at any speed, [[0, C^T], [C, X]] with C invertible being
+        congruent to [[0, C^T], [C, 0]])."""
         nc = len(self.plane1)
         k = min(nc, n_wanted + 4)
         return nc - k, nc + k - 1

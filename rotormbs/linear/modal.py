@@ -102,6 +102,7 @@ class StateSpace:
         self.n_dofs, self.n_filters = n, m
         self.n_states = 2 * n + m
         self._dense_ready = False
+        self._isotropic, self._isotropic_ready = None, False
 
     # ------------------------------------------------------------------ dense
     def _prepare_dense(self) -> None:
@@ -199,8 +200,8 @@ class StateSpace:
         n = self.n_dofs
         if self.solver.use_dense(self.n_states, n_wanted):
             if self.solver.method == "auto":
-                if not hasattr(self, "_isotropic"):
-                    self._isotropic = isotropic_form(self.system)
+                if not self._isotropic_ready:
+                    self._isotropic, self._isotropic_ready = isotropic_form(self.system), True
                 if self._isotropic is not None:
                     return self._isotropic.eigen(speed_rad_s, n_wanted)
             values, vectors = la.eig(

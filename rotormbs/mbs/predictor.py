@@ -162,7 +162,7 @@ def solve_dynamic(rotor, settings, turned_blades: bool = True) -> None:
     (:class:`BladePredictor`) unless ``turned_blades`` is False, every other rotor as
     Exudyn's ``SolveDynamic`` starts it.
     A run that stops before the end time raises (``ValueError``, the solver's reason)."""
-    if turned_blades and rotor.blade_rows_nodes and rotor.options.beam_nodes == "lie_group":
+    if turned_blades and rotor.blade_rows_nodes and rotor.has_lie_group_nodes:
         BladePredictor(rotor.mbs, rotor.blade_rows_nodes).solve(settings)
     else:
         rotor.mbs.SolveDynamic(settings)

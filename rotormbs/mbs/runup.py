@@ -283,7 +283,7 @@ def simulate_runup(
     given_start = set_start_accelerations(rotor, speed0)
     # by the nodes the rotor has: an FFRF rotor without beams has no Lie-group node, and its
     # numerically differentiated FFRF Jacobian is better kept over steps (measured on the
-    # Jeffcott rotor's FFRF shaft: 8.9 s kept against 9.9 s with one every step)
+    # Jeffcott rotor's FFRF shaft, beside another job: 8.9 s kept against 9.3-9.9 s)
     nodes = "lie_group" if rotor.has_lie_group_nodes else "euler"
     tolerance, modified, every_step = settings.newton_for(model, nodes)
     simulation = simulation_settings(
