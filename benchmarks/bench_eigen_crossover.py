@@ -6,15 +6,16 @@
 The shaft is bench_linear's (2 m, 50 mm steel, bearings 1e7 N/m at both ends, a 20 kg disk
 at mid-span) with N elements. For each N it times a Campbell diagram of 6 modes at 50
 speeds (0-4000 rpm) with the dense LAPACK path and with the sparse ARPACK shift-invert path
-forced, with the automatic solver where the shaft (undamped, isotropic bearings) has the
-half-size real symmetric form of :mod:`rotormbs.linear.isotropic` ("isotropic", which
-``EigenSolver()`` takes wherever it would take the dense path), and the bare work of each
-path alone (``scipy.linalg.eig`` of the prebuilt state matrices; sparse LU +
+forced, with the automatic solver, which takes the shaft's (undamped, isotropic bearings)
+half-size real symmetric form of :mod:`rotormbs.linear.isotropic` ("isotropic": the dense R
+up to its ``DENSE_DOF``, shift-invert Lanczos above), and the bare work of each path alone
+(``scipy.linalg.eig`` of the prebuilt state matrices; sparse LU +
 ``scipy.sparse.linalg.eigs`` on the prebuilt pencils, with the Campbell's shift, mode count
-and tolerance; ``scipy.linalg.eigh`` of the prebuilt symmetric matrices for the wanted
-frequencies). It prints per size the dense, sparse, isotropic and bare seconds, the path
-``EigenSolver()`` chooses and its ratio to that path's bare work, and ROSS's Campbell time
-and its ratio to ours where ROSS is found (as in ``bench_linear.py``).
+and tolerance; the isotropic form's ``nearest_zero`` of the prebuilt R, or sparse LU +
+``lanczos_nearest_zero`` on the prebuilt pencils started as the Campbell starts them). It
+prints per size the dense, sparse, isotropic and bare seconds, the path ``EigenSolver()``
+chooses (for the isotropic form, which way) and its ratio to that path's bare work, and
+ROSS's Campbell time and its ratio to ours where ROSS is found (as in ``bench_linear.py``).
 
 BLAS runs on one thread (the script re-executes itself with ``OPENBLAS_NUM_THREADS=1``
 and the like unless they are set), so that the measurement does not depend on other work on
@@ -39,7 +40,7 @@ from bench_linear import find_ross_python, peer_description, run_ross, speeds
 import rotormbs
 from rotormbs.linear.assembly import assemble
 from rotormbs.linear.campbell import TRACKING_MARGIN
-from rotormbs.linear.isotropic import isotropic_form
+from rotormbs.linear.isotropic import isotropic_form, lanczos_nearest_zero, nearest_zero
 from rotormbs.linear.modal import EigenSolver, StateSpace
 from rotormbs.model import Bearing, Disk, Material, RotorModel, ShaftSection
 
@@ -71,9 +72,21 @@ def bare_dense(space: StateSpace, speed_list) -> callable:
 
 
 def bare_isotropic(form, speed_list) -> callable:
-    matrices = [form.matrix(s)[0] for s in speed_list]
-    wanted = form.wanted(N_MODES + TRACKING_MARGIN)
-    return lambda: [la.eigh(r, subset_by_index=wanted, check_finite=False) for r in matrices]
+    """The isotropic form's LAPACK/ARPACK work on prebuilt matrices: :func:`nearest_zero`
+    of each R (dense), or each S's sparse LU and Lanczos from the last speed's vectors."""
+    n_wanted = N_MODES + TRACKING_MARGIN
+    if not form.uses_lanczos(n_wanted):
+        matrices = [form.matrix(s)[0] for s in speed_list]
+        return lambda: [nearest_zero(r, n_wanted + 4) for r in matrices]
+    pencils = [form.pencil(s) for s in speed_list]
+
+    def work():
+        start = None
+        for pencil in pencils:
+            _, x, _ = lanczos_nearest_zero(*pencil, n_wanted + 2, start)
+            start = x.sum(axis=1)
+
+    return work
 
 
 def bare_sparse(space: StateSpace, speed_list) -> callable:
@@ -107,9 +120,8 @@ def measure(elements: int, repeat: int, dense_full: int) -> dict:
         "bare_dense": bare_dense(dense_space, dense_speeds),
         "bare_sparse": bare_sparse(sparse_space, speed_list),
     }
-    dense_regime = EigenSolver().use_dense(dense_space.n_states, N_MODES + TRACKING_MARGIN)
-    form = isotropic_form(system) if dense_regime else None
-    if form is not None:  # what EigenSolver() takes there
+    form = isotropic_form(system)
+    if form is not None:  # what EigenSolver() takes
         works["isotropic"] = lambda: rotormbs.campbell(system, speed_list, N_MODES)
         works["bare_isotropic"] = bare_isotropic(form, speed_list)
     best = dict.fromkeys(works, np.inf)
@@ -118,9 +130,12 @@ def measure(elements: int, repeat: int, dense_full: int) -> dict:
             best[name] = min(best[name], timed(work))
     best["dense"] *= scale
     best["bare_dense"] *= scale
-    chosen = ("isotropic" if form is not None else "dense") if dense_regime else "sparse"
+    dense_regime = EigenSolver().use_dense(dense_space.n_states, N_MODES + TRACKING_MARGIN)
+    chosen = "isotropic" if form is not None else "dense" if dense_regime else "sparse"
+    way = "" if form is None else "Lanczos" if form.uses_lanczos(N_MODES + TRACKING_MARGIN) \
+        else "dense R"
     return {"elements": elements, "system": system, "speeds": speed_list, "scaled": scaled,
-            "chosen": chosen, **best}
+            "chosen": chosen, "way": way, **best}
 
 
 def ensure_one_thread() -> None:
@@ -147,7 +162,7 @@ def main() -> None:
     print(f"Campbell of {N_MODES} modes at {N_SPEEDS} speeds; EigenSolver() dense up to "
           f"{EigenSolver().dense_limit} states")
     print(f"{'elements':>8} {'DOF':>5} {'dense s':>9} {'sparse s':>9} {'isotr. s':>9} "
-          f"{'bare d s':>9} {'bare s s':>9} {'bare i s':>9} {'chosen':>9} {'/bare':>6} "
+          f"{'bare d s':>9} {'bare s s':>9} {'bare i s':>9} {'chosen':>19} {'/bare':>6} "
           f"{'ROSS s':>8} {'ROSS/ours':>9}")
     for elements in (int(n) for n in args.sizes.split(",")):
         row = measure(elements, args.repeat, args.dense_full)
@@ -164,11 +179,12 @@ def main() -> None:
                 ross_text = (f"{ross['campbell_seconds']:8.2f} "
                              f"{ross['campbell_seconds'] / ours:9.0f}")
         mark = "~" if row["scaled"] else " "
+        chosen = f"{row['chosen']} ({row['way']})" if row["way"] else row["chosen"]
         isotropic = (f"{row['isotropic']:9.4f}", f"{row['bare_isotropic']:9.4f}") \
             if "isotropic" in row else (f"{'-':>9}", f"{'-':>9}")
         print(f"{elements:8d} {row['system'].n_dofs:5d} {row['dense']:8.3f}{mark} "
               f"{row['sparse']:9.3f} {isotropic[0]} {row['bare_dense']:8.3f}{mark} "
-              f"{row['bare_sparse']:9.3f} {isotropic[1]} {row['chosen']:>9} {ratio:6.2f} "
+              f"{row['bare_sparse']:9.3f} {isotropic[1]} {chosen:>19} {ratio:6.2f} "
               f"{ross_text}", flush=True)
 
 

@@ -84,3 +84,120 @@ def test_rotors_that_are_not_undamped_and_isotropic_go_the_general_way():
     assert isotropic_form(assemble(damped)) is None
     assert isotropic_form(assemble(rotormbs.load_model(MODELS / "friswell_runup.toml"))) is None
     assert isotropic_form(assemble(rotormbs.load_model(MODELS / "amb_rotor.toml"))) is None
+
+
+def exact_frequency(form, speed, shape, guess) -> float:
+    """The root nearest ``guess`` of q^T (K_c + w Omega G_c - w^2 M_c) q = 0 with every
+    product exact (rational arithmetic on the floats themselves, the root to 50 digits):
+    the Rayleigh quotient of the quadratic problem, exact to second order in the shape's
+    error, so an independent measure of a solver's eigenvalue."""
+    from decimal import Decimal, getcontext
+    from fractions import Fraction
+
+    import scipy.sparse as sp
+
+    getcontext().prec = 50
+    q = [Fraction(float(v)) for v in shape]
+
+    def form_of(matrix) -> Fraction:
+        m = sp.coo_matrix(matrix)
+        return sum((Fraction(float(v)) * q[i] * q[j]
+                    for i, j, v in zip(m.row, m.col, m.data, strict=True)), Fraction(0))
+
+    a, b, c = form_of(form.mass), form_of(form.gyroscopic) * Fraction(speed), \
+        form_of(form.stiffness)
+    a, b, c = (Decimal(x.numerator) / Decimal(x.denominator) for x in (a, b, c))
+    root = (b * b + 4 * a * c).sqrt()
+    return float(min(((b + root) / (2 * a), (b - root) / (2 * a)),
+                     key=lambda w: abs(w - Decimal(guess))))
+
+
+@pytest.mark.parametrize("elements", [25, 50], ids=["25 elements (dense R)",
+                                                   "50 elements (Lanczos)"])
+def test_isotropic_frequencies_equal_the_exact_rayleigh_quotients_of_their_shapes(elements):
+    """Both ways to the isotropic modes (the dense R up to DENSE_DOF, shift-invert Lanczos
+    above) give the 10 lowest signed frequencies within 1e-10 of the exact Rayleigh quotient
+    of their own shapes (measured 3e-13 to 2.3e-12) at rest and at 4000 rpm; the general
+    sparse shift-invert of the 2n states is off by up to 2.3e-9 on these shafts, so the
+    isotropic form is the more accurate path, not an approximation."""
+    form = isotropic_form(assemble(shaft(elements)))
+    assert form.uses_lanczos(10) == (elements == 50)
+    for speed in (0.0, 418.9):
+        omega, shapes = form.signed_modes(speed, 10)
+        order = np.argsort(np.abs(omega))[:10]
+        assert len(order) == 10
+        for j in order:
+            exact = exact_frequency(form, speed, shapes[:, j], omega[j])
+            assert omega[j] == pytest.approx(exact, rel=1e-10)
+
+
+def test_lanczos_and_dense_isotropic_modes_agree():
+    """The 50-element shaft through the Lanczos path and through the dense R (forced): the
+    same 10 signed frequencies to 1e-10 and shapes with MAC 1 - 1e-9, at rest (forward and
+    backward equal) and at speed."""
+    form = isotropic_form(assemble(shaft(50)))
+    for speed in (0.0, 300.0, 1000.0):
+        lanczos = form._lanczos(speed, 10)
+        dense = form._dense(speed, 10)
+        pick = [np.argsort(np.abs(w))[:10] for w in (lanczos[0], dense[0])]
+        w_l, w_d = lanczos[0][pick[0]], dense[0][pick[1]]
+        order_l, order_d = np.argsort(w_l), np.argsort(w_d)
+        np.testing.assert_allclose(w_l[order_l], w_d[order_d], rtol=1e-10)
+        for a, b in zip(lanczos[1][:, pick[0][order_l]].T, dense[1][:, pick[1][order_d]].T,
+                        strict=True):
+            assert mac(a, b) > 1 - 1e-9
+
+
+@pytest.mark.parametrize("elements", [6, 50], ids=["6 elements", "50 elements"])
+def test_modal_through_the_isotropic_form_labels_as_the_general_path(elements):
+    """``modal`` (the isotropic form's modes, whirl read from the frequency's sign) against
+    the general path forced (``geev`` at 6 elements, the sparse shift-invert at 50; whirl
+    from the node orbits, degenerate pairs circularised): the same frequencies (1e-10
+    dense, 1e-8 sparse: that path's own error), MAC 1 - 1e-8 on the normalised shapes,
+    the same whirl labels and order, at rest and at speed."""
+    system = assemble(shaft(elements))
+    general = EigenSolver(method="dense" if elements == 6 else "sparse")
+    for speed in (0.0, 300.0, 1000.0):
+        new = rotormbs.modal(system, speed, n_modes=8)
+        ref = rotormbs.modal(system, speed, n_modes=8, solver=general)
+        np.testing.assert_allclose(new.eigenvalues.imag, ref.eigenvalues.imag,
+                                   rtol=1e-10 if elements == 6 else 1e-8)
+        assert new.whirl == ref.whirl
+        assert len(new.real_roots) == len(ref.real_roots) == 0
+        for a, b in zip(new.mode_shapes.T, ref.mode_shapes.T, strict=True):
+            assert mac(a, b) > 1 - 1e-8
+
+
+def test_campbell_above_the_dense_size_takes_the_lanczos_path():
+    """A 100-element shaft (404 DOF, where the general solver would go sparse): the
+    automatic Campbell (isotropic, Lanczos) and the general sparse path: tracks within
+    1e-8 (the general sparse path's own error), the same whirl and critical speeds."""
+    model = shaft(100)
+    speeds = np.linspace(0.0, 420.0, 12)
+    space = StateSpace(assemble(model))
+    assert space.isotropic is not None and space.isotropic.uses_lanczos(10)
+    auto = campbell(model, speeds, n_modes=6)
+    general = campbell(model, speeds, n_modes=6, solver=EigenSolver(method="sparse"))
+    np.testing.assert_allclose(auto.eigenvalues.imag, general.eigenvalues.imag, rtol=1e-8)
+    assert auto.whirl == general.whirl
+    assert len(auto.critical_speeds) == len(general.critical_speeds) > 0
+    for a, b in zip(auto.critical_speeds, general.critical_speeds, strict=True):
+        assert a.speed_rad_s == pytest.approx(b.speed_rad_s, rel=1e-8)
+
+
+def test_a_speed_where_the_stiffness_is_not_positive_definite_goes_the_general_way():
+    """Where K_c + Omega^2 K_centrifugal has no Cholesky factor (spin softening beyond the
+    stiffness; here a softening put into the isotropic form only), that speed's modes come
+    from the general path: the same as the general dense path there, and the isotropic
+    form's own modes at rest."""
+    system = assemble(shaft(6))
+    space = StateSpace(system)
+    form = space.isotropic
+    form.centrifugal = -2e-3 * form.stiffness  # indefinite above 22 rad/s
+    at_rest = space.modes(0.0, 6)
+    fast = space.modes(100.0, 6)
+    ref = rotormbs.modal(system, 100.0, n_modes=6, solver=EigenSolver(method="dense"))
+    np.testing.assert_allclose(fast.eigenvalues, ref.eigenvalues, rtol=1e-12)
+    assert fast.whirl == ref.whirl
+    np.testing.assert_allclose(at_rest.eigenvalues.imag,
+                               np.sort(np.abs(form.signed_modes(0.0, 6)[0]))[:6], rtol=1e-12)

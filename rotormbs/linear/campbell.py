@@ -27,7 +27,6 @@ from .modal import (
     StateSpace,
     _check_n_modes,
     instability_text,
-    modes_from_eigen,
     system_of,
 )
 
@@ -337,8 +336,7 @@ def campbell(
     n_candidates = n_modes + TRACKING_MARGIN
 
     def modes_at(speed):
-        values, shapes = space.eigen(speed, n_candidates)
-        return modes_from_eigen(system, speed, values, shapes, n_candidates)
+        return space.modes(speed, n_candidates)
 
     first = modes_at(speeds[0])
     n_tracks = min(n_modes, len(first.eigenvalues))

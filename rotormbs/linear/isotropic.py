@@ -27,17 +27,26 @@ turns with or against the spin). Its first-order form :math:`A z = i\omega B z`,
           L_M^{-1} G_c L_M^{-T} \end{bmatrix},
 
 whose eigenvalues are the signed whirl frequencies :math:`\omega` and whose eigenvectors
-give the real mode shapes :math:`q = L_K^{-T} y_1`. One symmetric eigen-decomposition of
-the rotor's size n (``scipy.linalg.eigh``, only the wanted frequencies nearest zero)
-replaces the nonsymmetric one of the 2n states: the same eigenvalues to round-off
-(``tests/test_isotropic_eigen.py``: 1e-13 to 1.2e-11 relative). Measured per speed on the
-uniform shafts of ``benchmarks/bench_eigen_crossover.py`` (one BLAS thread, 10 modes, two
-runs): 6.6-6.7, 4.9-5.0, 9.3-9.5 and 19 times faster than ``geev`` of the state matrix at
-6, 12, 25 and 40 elements. Above the dense path's size
-(:data:`~rotormbs.linear.modal.DENSE_STATE_LIMIT`) it is not used: there it agrees with
-the sparse shift-invert only to 1.4e-9 (50 elements) and 1.3e-8 (200 elements), the
-round-off of the stiffness's Cholesky factor growing with its condition number, and the
-sparse path is as fast from about 100 elements.
+give the real mode shapes :math:`q = L_K^{-T} y_1`. Two ways to its modes nearest zero:
+
+- up to :data:`DENSE_DOF` DOF, the wanted eigenpairs of :math:`R` by LAPACK's
+  tridiagonalisation, all its eigenvalues and inverse iteration for the wanted vectors
+  (:func:`nearest_zero`; ``eigh``'s subset drivers bisect for the eigenvalues, which costs
+  more than the tridiagonalisation at these sizes);
+- above, shift-invert Lanczos at zero (ARPACK ``eigsh``) on the real symmetric pencil
+  :math:`S y = \omega B y`, :math:`S = [[0, K_c], [K_c, \Omega G_c]]`,
+  :math:`y = (q, \omega q)`, made standard with the sparse factor :math:`L` of :math:`B`:
+  :math:`L^T S^{-1} L x = x / \omega`, :math:`x = L^T y`; one sparse LU of :math:`S` per
+  speed.
+
+Both replace the nonsymmetric eigenproblem of the 2n states. Accuracy, checked against the
+exact Rayleigh quotients of their own mode shapes (``tests/test_isotropic_eigen.py``; the
+quotient is exact to second order in the shape's error): 3e-13 to 7.7e-12 relative on the
+10 lowest modes of the 25- to 200-element shafts of ``benchmarks/bench_eigen_crossover.py``
+at rest and at 4000 rpm, where the general sparse shift-invert of the 2n states is off by
+5e-11 to 9.8e-9 (its Arnoldi round-off: a tighter ARPACK tolerance moves it by as much as
+it removes) and ``geev`` of the state matrix agrees with the dense R to 5e-11.
+Speed: ``benchmarks/bench_eigen_crossover.py``.
 
 :func:`isotropic_form` decides from the assembled matrices themselves (to round-off), so a
 model that is not isotropic goes the general way.
@@ -49,11 +58,28 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg as la
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+from scipy.linalg import lapack
 
 __all__ = ["IsotropicForm", "isotropic_form"]
 
 #: Largest relative deviation (to each matrix's largest entry) still taken as isotropic.
 ISOTROPY_TOLERANCE = 1e-12
+
+#: Largest rotor (free DOF) whose modes come from the dense R (:func:`nearest_zero`); above,
+#: the shift-invert Lanczos. Measured on the uniform shafts of
+#: ``benchmarks/bench_eigen_crossover.py`` (Campbell of 6 modes, one BLAS thread, ms per
+#: speed, dense / Lanczos): 0.74 / 1.60 at 100 DOF, 1.30 / 1.84 at 148, 1.81 / 1.76 at 180,
+#: 2.49 / 1.79 at 204, 5.34 / 2.19 at 308.
+DENSE_DOF = 180
+
+#: Largest rotor (free DOF) given the isotropic form at all: its checks and factors are
+#: dense (n^2 memory); above, the general sparse path.
+MAX_DOF = 2000
+
+#: ARPACK relative tolerance of the Lanczos path.
+LANCZOS_TOLERANCE = 1e-12
 
 
 @dataclass(eq=False)
@@ -62,63 +88,171 @@ class IsotropicForm:
 
     ``plane1`` and ``plane2`` are the free-DOF indices of :math:`p_1 = (x, r_y)` and
     :math:`p_2 = (y, -r_x)` (in pairs), ``sign2`` the sign that turns the free DOF into
-    :math:`p_2` (-1 for :math:`r_x`)."""
+    :math:`p_2` (-1 for :math:`r_x`); ``stiffness``, ``centrifugal``, ``mass`` and
+    ``gyroscopic`` are :math:`K_c`, its speed-squared part, :math:`M_c` and :math:`G_c`."""
 
     plane1: np.ndarray
     plane2: np.ndarray
     sign2: np.ndarray
     stiffness: np.ndarray
     centrifugal: np.ndarray
-    mass_factor: np.ndarray
+    mass: np.ndarray
     gyroscopic: np.ndarray
     n_dofs: int
-    _factors: tuple | None = field(default=None, init=False, repr=False)
+    _factors: dict = field(default_factory=dict, init=False, repr=False)
+    _start: np.ndarray | None = field(default=None, init=False, repr=False)
 
+    def uses_lanczos(self, n_wanted: int) -> bool:
+        """True above :data:`DENSE_DOF` free DOF (module docstring), unless the wanted
+        modes are a large part of the spectrum."""
+        return self.n_dofs > DENSE_DOF and 2 * n_wanted + 20 < self.n_dofs
+
+    def _stiffness_factor(self, speed_rad_s: float) -> np.ndarray:
+        return la.cholesky(self.stiffness + speed_rad_s**2 * self.centrifugal, lower=True,
+                           check_finite=False)
+
+    def _cached(self, speed_rad_s: float, build):
+        # without geometric stiffening the factors are the same at every speed: kept
+        if build.__name__ not in self._factors or self.centrifugal.any():
+            self._factors[build.__name__] = build(self._stiffness_factor(speed_rad_s))
+        return self._factors[build.__name__]
+
+    # ------------------------------------------------------------------ dense
     def matrix(self, speed_rad_s: float) -> tuple[np.ndarray, np.ndarray]:
         r""":math:`R(\Omega)` (module docstring) at a speed (rad/s), and :math:`L_K`."""
         nc = len(self.plane1)
-        if self._factors is None or self.centrifugal.any():
-            # without geometric stiffening both are the same at every speed: kept
-            stiffness = self.stiffness + speed_rad_s**2 * self.centrifugal
-            lk = la.cholesky(stiffness, lower=True, check_finite=False)
-            coupling = la.solve_triangular(self.mass_factor, lk, lower=True,
+
+        def dense_factors(lk):
+            mass_factor = la.cholesky(self.mass, lower=True, check_finite=False)
+            coupling = la.solve_triangular(mass_factor, lk, lower=True,
                                            check_finite=False)  # L_M^-1 L_K
-            self._factors = (lk, coupling)
-        lk, coupling = self._factors
+            gyro = la.solve_triangular(mass_factor, self.gyroscopic, lower=True,
+                                       check_finite=False)
+            gyro = la.solve_triangular(mass_factor, gyro.T, lower=True, check_finite=False).T
+            return lk, coupling, 0.5 * (gyro + gyro.T)  # L_M^-1 G_c L_M^-T
+
+        lk, coupling, gyro = self._cached(speed_rad_s, dense_factors)
         r = np.zeros((2 * nc, 2 * nc))
         r[:nc, nc:] = coupling.T
         r[nc:, :nc] = coupling
-        r[nc:, nc:] = speed_rad_s * self.gyroscopic
-        if not np.all(np.isfinite(r)):
-            # as the general path: LAPACK given an inf or a NaN prints to the terminal
-            raise FloatingPointError("the state matrix has entries that are not finite")
+        r[nc:, nc:] = speed_rad_s * gyro
+        _check_finite(r)
         return r, lk
 
-    def wanted(self, n_wanted: int) -> tuple[int, int]:
-        """``subset_by_index`` of ``scipy.linalg.eigh`` on :meth:`matrix`: the ``n_wanted``
-        + 4 backward and forward frequencies nearest zero (R has as many negative as
-        positive eigenvalues at any speed, [[0, C^T], [C, X]] with C invertible being
-        congruent to [[0, C^T], [C, 0]])."""
-        nc = len(self.plane1)
-        k = min(nc, n_wanted + 4)
-        return nc - k, nc + k - 1
-
-    def eigen(self, speed_rad_s: float, n_wanted: int) -> tuple[np.ndarray, np.ndarray]:
-        r"""Eigenvalues :math:`i|\omega|` of the ``n_wanted`` + 4 lowest forward and
-        backward modes each, and their displacement shapes over the free DOF (columns),
-        in the convention of the general solver (:math:`q(t) = \mathrm{Re}(z e^{\lambda t})`)."""
+    def _dense(self, speed_rad_s: float, n_wanted: int):
         nc = len(self.plane1)
         r, lk = self.matrix(speed_rad_s)
-        omega, y = la.eigh(r, subset_by_index=self.wanted(n_wanted), check_finite=False,
-                           overwrite_a=True)
-        shapes_c = la.solve_triangular(lk, y[:nc], lower=True, trans="T", check_finite=False)
+        omega, y = nearest_zero(r, n_wanted + 4)
+        shapes = la.solve_triangular(lk, y[:nc], lower=True, trans="T", check_finite=False)
+        return omega, shapes
+
+    # ---------------------------------------------------------------- Lanczos
+    def pencil(self, speed_rad_s: float):
+        r"""The sparse :math:`S(\Omega)` and the factor :math:`L` of :math:`B` (module
+        docstring): ``(S, L, L^T)``."""
+        nc = len(self.plane1)
+
+        def pencil_factors(lk):
+            lm = la.cholesky(self.mass, lower=True, check_finite=False)
+            factor = sp.block_diag((sp.csr_matrix(lk), sp.csr_matrix(lm)), format="csr")
+
+            def outer(block):  # [[0, X], [X, 0]]
+                block = sp.csr_matrix(block)
+                return sp.bmat([[None, block], [block, None]], format="csc")
+
+            gyro = sp.bmat([[sp.csr_matrix((nc, nc)), None],
+                            [None, sp.csr_matrix(self.gyroscopic)]], format="csc")
+            return factor, factor.T.tocsr(), outer(self.stiffness), outer(self.centrifugal), gyro
+
+        factor, factor_t, s_stiff, s_centrifugal, s_gyro = self._cached(speed_rad_s,
+                                                                        pencil_factors)
+        s = s_stiff + speed_rad_s * s_gyro
+        if s_centrifugal.nnz:
+            s = s + speed_rad_s**2 * s_centrifugal
+        _check_finite(s.data)
+        return s.tocsc(), factor, factor_t
+
+    def _lanczos(self, speed_rad_s: float, n_wanted: int):
+        nc = len(self.plane1)
+        s, factor, factor_t = self.pencil(speed_rad_s)
+        omega, x, lu = lanczos_nearest_zero(s, factor, factor_t, n_wanted + 2, self._start)
+        # started from the last speed's modes (a Campbell's neighbour): fewer iterations
+        self._start = x.sum(axis=1)
+        y = lu.solve(factor @ x) * omega[None, :]  # S^-1 L x = y / omega
+        order = np.argsort(omega)
+        return omega[order], y[:nc, order]
+
+    # ------------------------------------------------------------------ modes
+    def signed_modes(self, speed_rad_s: float, n_wanted: int) -> tuple[np.ndarray, np.ndarray]:
+        r"""Signed whirl frequencies :math:`\omega` (rad/s, > 0 forward) of at least the
+        ``n_wanted`` modes nearest zero and their real shapes :math:`q` (columns, the
+        complex coordinate's :math:`n` DOF)."""
+        if self.uses_lanczos(n_wanted):
+            return self._lanczos(speed_rad_s, n_wanted)
+        return self._dense(speed_rad_s, n_wanted)
+
+    def full_shapes(self, omega: np.ndarray, shapes_c: np.ndarray) -> np.ndarray:
+        r"""The shapes over the free DOF in the convention of the general solver
+        (:math:`q(t) = \mathrm{Re}(z e^{\lambda t})`, :math:`\lambda = i|\omega|`)."""
         shapes = np.zeros((self.n_dofs, len(omega)), dtype=complex)
-        backward = omega < 0
         shapes[self.plane1] = shapes_c
         # p2 = Re(z2 e^{i|w|t}) = q sin(w t): z2 = -i q forward, +i q backward
-        shapes[self.plane2] = (self.sign2[:, None] * np.where(backward, 1j, -1j)[None, :]
+        shapes[self.plane2] = (self.sign2[:, None] * np.where(omega < 0, 1j, -1j)[None, :]
                                * shapes_c)
-        return 1j * np.abs(omega), shapes
+        return shapes
+
+    def eigen(self, speed_rad_s: float, n_wanted: int) -> tuple[np.ndarray, np.ndarray]:
+        r"""Eigenvalues :math:`i|\omega|` of at least the ``n_wanted`` modes nearest zero
+        and their displacement shapes over the free DOF (:meth:`full_shapes`)."""
+        omega, shapes_c = self.signed_modes(speed_rad_s, n_wanted)
+        return 1j * np.abs(omega), self.full_shapes(omega, shapes_c)
+
+
+def nearest_zero(r: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """The ``k`` eigenvalues of the real symmetric ``r`` nearest zero (ascending) and their
+    eigenvectors: Householder tridiagonalisation (``dsytrd``), all eigenvalues of the
+    tridiagonal (``dsterf``), inverse iteration for the ``k`` (``dstein``), back-transform
+    (``dormqr``) -- at 100 DOF 0.44 against 0.71 ms for the whole ``eigh`` (divide and
+    conquer), whose vectors are most of its cost. Where the tridiagonal splits or inverse
+    iteration does not converge, the whole ``eigh``."""
+    n = r.shape[0]
+    k = min(k, n)
+    lwork = max(int(lapack.dsytrd_lwork(n, lower=1)[0]), 64 * n)
+    householder, d, e, tau, info = lapack.dsytrd(r, lower=1, lwork=lwork)
+    if info == 0 and n > 1 and np.all(e != 0.0):
+        values, info = lapack.dsterf(d, e)
+        if info == 0:
+            values = np.sort(values[np.argsort(np.abs(values), kind="stable")[:k]])
+            block, split = np.ones(n, dtype=np.int32), np.full(n, n, dtype=np.int32)
+            z, info = lapack.dstein(d, e, values, block, split)
+            if info == 0:
+                z = np.array(z[:, :k])
+                z[1:] = lapack.dormqr(b"L", b"N", householder[1:, :n - 1], tau[:n - 1],
+                                      z[1:], lwork=lwork, overwrite_c=1)[0]
+                return values, z
+    values, vectors = la.eigh(r, driver="evd", check_finite=False)
+    keep = np.sort(np.argsort(np.abs(values), kind="stable")[:k])
+    return values[keep], vectors[:, keep]
+
+
+def lanczos_nearest_zero(s, factor, factor_t, k: int, start=None):
+    r"""The ``k`` eigenvalues :math:`\omega` of :math:`S y = \omega L L^T y` nearest zero
+    (``S`` sparse symmetric, ``L`` sparse lower triangular) by ARPACK's Lanczos on
+    :math:`L^T S^{-1} L` (eigenvalues :math:`1/\omega`), from the vector ``start`` if
+    given: ``(omega, x, lu)`` with :math:`x = L^T y` and the sparse LU of ``S``."""
+    lu = spla.splu(s)
+    n = s.shape[0]
+    operator = spla.LinearOperator((n, n), matvec=lambda v: factor_t @ lu.solve(factor @ v),
+                                   dtype=float)
+    mu, x = spla.eigsh(operator, k=min(k, n - 2), which="LM", tol=LANCZOS_TOLERANCE,
+                       v0=start)
+    return 1.0 / mu, x, lu
+
+
+def _check_finite(values) -> None:
+    if not np.all(np.isfinite(values)):
+        # as the general path: LAPACK given an inf or a NaN prints to the terminal
+        raise FloatingPointError("the state matrix has entries that are not finite")
 
 
 def _planes(system):
@@ -152,7 +286,8 @@ def isotropic_form(system) -> IsotropicForm | None:
     """The half-size form of ``system`` (:class:`~rotormbs.linear.assembly.LinearSystem`)
     if it is undamped, without filters and speed tables, and isotropic with a positive
     definite stiffness and mass (checked on the assembled matrices); else None."""
-    if system.filters.dofs.size or system.speed_bearings is not None:
+    if (system.filters.dofs.size or system.speed_bearings is not None
+            or system.n_dofs > MAX_DOF):
         return None
     if system.damping.nnz and np.max(np.abs(system.damping.data)) > 0.0:
         return None
@@ -165,6 +300,8 @@ def isotropic_form(system) -> IsotropicForm | None:
                          ("centrifugal", system.centrifugal_stiffness),
                          ("gyroscopic", system.gyroscopic)):
         dense = matrix.toarray()
+        if not np.all(np.isfinite(dense)):
+            return None  # the general path reports it
         scale = max(np.max(np.abs(dense), initial=0.0), 1e-300)
         a, b, c, d = _split(dense, plane1, plane2, sign2)
         if name == "gyroscopic":  # [[0, G_c], [-G_c, 0]], G_c symmetric
@@ -179,13 +316,11 @@ def isotropic_form(system) -> IsotropicForm | None:
             return None
     try:
         la.cholesky(blocks["stiffness"], lower=True, check_finite=False)
-        mass_factor = la.cholesky(blocks["mass"], lower=True, check_finite=False)
+        la.cholesky(blocks["mass"], lower=True, check_finite=False)
     except la.LinAlgError:
         return None  # a free-free rotor, or a DOF without mass: the general way
-    gyro = la.solve_triangular(mass_factor, blocks["gyroscopic"], lower=True,
-                               check_finite=False)
-    gyro = la.solve_triangular(mass_factor, gyro.T, lower=True, check_finite=False).T
     return IsotropicForm(plane1=plane1, plane2=plane2, sign2=sign2,
                          stiffness=blocks["stiffness"], centrifugal=blocks["centrifugal"],
-                         mass_factor=mass_factor, gyroscopic=0.5 * (gyro + gyro.T),
+                         mass=blocks["mass"], gyroscopic=0.5 * (blocks["gyroscopic"]
+                                                                + blocks["gyroscopic"].T),
                          n_dofs=system.n_dofs)

@@ -53,11 +53,12 @@ class EigenSolver:
     Parameters
     ----------
     method
-        ``"auto"`` (dense up to ``dense_limit`` first-order states, or when the wanted
-        modes are a large part of the spectrum; sparse otherwise; where it would go dense,
-        an undamped isotropic rotor takes the half-size real symmetric form of
-        :mod:`rotormbs.linear.isotropic`, the same modes to round-off), ``"dense"`` (the
-        general state matrix, LAPACK ``geev``) or ``"sparse"``.
+        ``"auto"`` (an undamped isotropic rotor of up to
+        :data:`~rotormbs.linear.isotropic.MAX_DOF` DOF takes the half-size real symmetric
+        form of :mod:`rotormbs.linear.isotropic`, the same modes more accurately than the
+        general paths; any other rotor goes dense up to ``dense_limit`` first-order states,
+        or when the wanted modes are a large part of the spectrum, sparse otherwise),
+        ``"dense"`` (the general state matrix, LAPACK ``geev``) or ``"sparse"``.
     dense_limit
         Largest first-order system solved densely by ``"auto"`` (default
         :data:`DENSE_STATE_LIMIT`).
@@ -103,6 +104,7 @@ class StateSpace:
         self.n_states = 2 * n + m
         self._dense_ready = False
         self._isotropic, self._isotropic_ready = None, False
+        self._advice = None
 
     # ------------------------------------------------------------------ dense
     def _prepare_dense(self) -> None:
@@ -190,20 +192,32 @@ class StateSpace:
         return a, e
 
     # ------------------------------------------------------------------ solve
+    @property
+    def isotropic(self):
+        """The rotor's :class:`~rotormbs.linear.isotropic.IsotropicForm` where the automatic
+        solver takes it (undamped, isotropic; any size up to its limit), else None."""
+        if self.solver.method != "auto":
+            return None
+        if not self._isotropic_ready:
+            self._isotropic, self._isotropic_ready = isotropic_form(self.system), True
+        return self._isotropic
+
     def eigen(self, speed_rad_s: float, n_wanted: int) -> tuple[np.ndarray, np.ndarray]:
         """Eigenvalues (1/s) and displacement parts of eigenvectors (free DOF) at a speed.
 
         Returns at least the ``n_wanted`` lowest oscillating modes when they exist; the
-        general dense path returns all of them, the isotropic form the ``n_wanted`` + 4
-        lowest forward and backward ones.
+        general dense path returns all of them.
         """
+        if self.isotropic is not None:
+            try:
+                return self.isotropic.eigen(speed_rad_s, n_wanted)
+            except la.LinAlgError:
+                pass  # stiffness not positive definite at this speed: the general way
+        return self._general_eigen(speed_rad_s, n_wanted)
+
+    def _general_eigen(self, speed_rad_s: float, n_wanted: int):
         n = self.n_dofs
         if self.solver.use_dense(self.n_states, n_wanted):
-            if self.solver.method == "auto":
-                if not self._isotropic_ready:
-                    self._isotropic, self._isotropic_ready = isotropic_form(self.system), True
-                if self._isotropic is not None:
-                    return self._isotropic.eigen(speed_rad_s, n_wanted)
             values, vectors = la.eig(
                 self.dense_matrix(speed_rad_s), overwrite_a=True, check_finite=False
             )
@@ -219,6 +233,44 @@ class StateSpace:
         k = min(2 * n_wanted + 8 + self.n_filters, self.n_states - 2)
         mu, vectors = spla.eigs(operator, k=k, which="LM", tol=self.solver.tolerance)
         return shift + 1.0 / mu, vectors[:n]
+
+    def modes(self, speed_rad_s: float, n_modes: int) -> ModalResult:
+        """The ``n_modes`` lowest oscillating, non-rigid modes at a speed (rad/s), their
+        whirl labelled (:func:`modes_from_eigen`). An isotropic rotor's modes are circular
+        by construction, forward where its signed frequency is positive: labelled from
+        that sign (what :func:`whirl_direction` finds on them; tested)."""
+        form, omega = self.isotropic, None
+        if form is not None:
+            try:
+                omega, shapes_c = form.signed_modes(speed_rad_s, n_modes)
+            except la.LinAlgError:
+                pass  # stiffness not positive definite at this speed: the general way
+        if omega is None:
+            values, shapes = self._general_eigen(speed_rad_s, n_modes)
+            return modes_from_eigen(self.system, speed_rad_s, values, shapes, n_modes,
+                                    advice=self.advice)
+        order = np.argsort(np.abs(omega), kind="stable")
+        # equal frequencies (at rest): backward first, as _circularise_degenerate orders them
+        size = np.abs(omega[order])
+        cluster = np.cumsum(np.r_[True, np.diff(size) > 1e-7 * size[1:]])
+        order = order[np.lexsort((omega[order], cluster))]
+        omega = omega[order]
+        keep = np.abs(omega) > rigid_body_tolerance(omega)
+        omega, shapes_c = omega[keep][:n_modes], shapes_c[:, order[keep][:n_modes]]
+        full = _normalise(self.system.expand(form.full_shapes(omega, shapes_c)))
+        moves = np.any(full[X::DOFS_PER_NODE] != 0, axis=0)
+        whirl = tuple("mixed" if not m else "forward" if w > 0 else "backward"
+                      for w, m in zip(omega, moves, strict=True))
+        return ModalResult(speed_rad_s=float(speed_rad_s), eigenvalues=1j * np.abs(omega),
+                           mode_shapes=full, whirl=whirl, nodes_z=self.system.nodes_z,
+                           real_roots=np.zeros(0), advice=self.advice)
+
+    @property
+    def advice(self) -> str:
+        """:func:`bearing_advice` of the system's model, computed once."""
+        if self._advice is None:
+            self._advice = bearing_advice(self.system.model)
+        return self._advice
 
 
 @dataclass(frozen=True, eq=False)
@@ -480,7 +532,7 @@ def oscillating_modes(values: np.ndarray, shapes: np.ndarray):
 
 def modes_from_eigen(
     system: LinearSystem, speed_rad_s: float, values: np.ndarray, shapes: np.ndarray,
-    n_modes: int,
+    n_modes: int, advice: str | None = None,
 ) -> ModalResult:
     """Select the ``n_modes`` lowest oscillating, non-rigid modes and label their whirl."""
     values, shapes, real_roots = oscillating_modes(values, shapes)
@@ -495,7 +547,7 @@ def modes_from_eigen(
         whirl=whirl_direction(full),
         nodes_z=system.nodes_z,
         real_roots=np.sort(real_roots),
-        advice=bearing_advice(system.model),
+        advice=bearing_advice(system.model) if advice is None else advice,
     )
 
 
@@ -539,5 +591,4 @@ def modal(
     """
     n_modes = _check_n_modes(n_modes)
     system = system_of(model)
-    values, shapes = StateSpace(system, solver or EigenSolver()).eigen(float(speed_rad_s), n_modes)
-    return modes_from_eigen(system, speed_rad_s, values, shapes, n_modes)
+    return StateSpace(system, solver or EigenSolver()).modes(float(speed_rad_s), n_modes)
