@@ -191,15 +191,28 @@ class IsotropicForm:
             return self._lanczos(speed_rad_s, n_wanted)
         return self._dense(speed_rad_s, n_wanted)
 
-    def full_shapes(self, omega: np.ndarray, shapes_c: np.ndarray) -> np.ndarray:
+    def full_shapes(self, omega: np.ndarray, shapes_c: np.ndarray,
+                    layout: tuple | None = None) -> np.ndarray:
         r"""The shapes over the free DOF in the convention of the general solver
-        (:math:`q(t) = \mathrm{Re}(z e^{\lambda t})`, :math:`\lambda = i|\omega|`)."""
-        shapes = np.zeros((self.n_dofs, len(omega)), dtype=complex)
-        shapes[self.plane1] = shapes_c
+        (:math:`q(t) = \mathrm{Re}(z e^{\lambda t})`, :math:`\lambda = i|\omega|`), or over
+        another ``layout``: ``(rows of p1, rows of p2, number of rows)``, each plane's DOF
+        placed at its rows (:meth:`nodal_layout`)."""
+        rows1, rows2, n_rows = layout or (self.plane1, self.plane2, self.n_dofs)
+        shapes = np.zeros((n_rows, len(omega)), dtype=complex)
+        shapes[rows1] = shapes_c
         # p2 = Re(z2 e^{i|w|t}) = q sin(w t): z2 = -i q forward, +i q backward
-        shapes[self.plane2] = (self.sign2[:, None] * np.where(omega < 0, 1j, -1j)[None, :]
-                               * shapes_c)
+        shapes[rows2] = (self.sign2[:, None] * np.where(omega < 0, 1j, -1j)[None, :]
+                         * shapes_c)
         return shapes
+
+    def nodal_layout(self, system) -> tuple | None:
+        """The ``layout`` of :meth:`full_shapes` that gives ``system.expand``'s nodal shapes
+        directly, or None where a plane DOF is not nodal."""
+        rows1, rows2 = system.free_dofs[self.plane1], system.free_dofs[self.plane2]
+        n_rows = system.n_nodal_dofs
+        if max(rows1.max(initial=0), rows2.max(initial=0)) >= n_rows:
+            return None
+        return rows1, rows2, n_rows
 
     def eigen(self, speed_rad_s: float, n_wanted: int) -> tuple[np.ndarray, np.ndarray]:
         r"""Eigenvalues :math:`i|\omega|` of at least the ``n_wanted`` modes nearest zero

@@ -105,6 +105,7 @@ class StateSpace:
         self._dense_ready = False
         self._isotropic, self._isotropic_ready = None, False
         self._advice = None
+        self._layout = self._nodes_z = None
 
     # ------------------------------------------------------------------ dense
     def _prepare_dense(self) -> None:
@@ -252,18 +253,25 @@ class StateSpace:
         order = np.argsort(np.abs(omega), kind="stable")
         # equal frequencies (at rest): backward first, as _circularise_degenerate orders them
         size = np.abs(omega[order])
-        cluster = np.cumsum(np.r_[True, np.diff(size) > 1e-7 * size[1:]])
+        cluster = np.cumsum(np.concatenate(([True], np.diff(size) > 1e-7 * size[1:])))
         order = order[np.lexsort((omega[order], cluster))]
         omega = omega[order]
         keep = np.abs(omega) > rigid_body_tolerance(omega)
         omega, shapes_c = omega[keep][:n_modes], shapes_c[:, order[keep][:n_modes]]
-        full = _normalise(self.system.expand(form.full_shapes(omega, shapes_c)))
+        if self._layout is None:
+            self._layout = form.nodal_layout(self.system) or False
+        if self._layout:
+            full = form.full_shapes(omega, shapes_c, self._layout)
+        else:
+            full = self.system.expand(form.full_shapes(omega, shapes_c))
+        full = _normalise(full)
         moves = np.any(full[X::DOFS_PER_NODE] != 0, axis=0)
-        whirl = tuple("mixed" if not m else "forward" if w > 0 else "backward"
-                      for w, m in zip(omega, moves, strict=True))
+        labels = np.where(moves, np.where(omega > 0, "forward", "backward"), "mixed")
+        if self._nodes_z is None:
+            self._nodes_z = self.system.nodes_z
         return ModalResult(speed_rad_s=float(speed_rad_s), eigenvalues=1j * np.abs(omega),
-                           mode_shapes=full, whirl=whirl, nodes_z=self.system.nodes_z,
-                           real_roots=np.zeros(0), advice=self.advice)
+                           mode_shapes=full, whirl=tuple(labels.tolist()),
+                           nodes_z=self._nodes_z, real_roots=np.zeros(0), advice=self.advice)
 
     @property
     def advice(self) -> str:

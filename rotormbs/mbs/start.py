@@ -34,8 +34,10 @@ built on Euler-parameter nodes (same items, same initial state), where the term 
 translations as they are, the Lie-group nodes' angular accelerations turned into their body
 frame (:math:`\dot\omega_{local} = R^T \dot\omega_{global}`, as
 :math:`\dot\omega_{global} = R\,\dot\omega_{local}` for any rotation R), everything else
-copied (an FFRF body's modal accelerations projected onto the running body's modes where
-the two reductions return a degenerate pair turned differently).
+copied (an FFRF body's modal accelerations projected onto the running body's modes:
+the eigen-solver returns the degenerate bending pairs turned and the modes' signs
+differently from one reduction to the next, so the twin's modal coordinates are not the
+rotor's).
 """
 
 from __future__ import annotations
@@ -89,10 +91,9 @@ def start_accelerations(rotor, initial_speed: float) -> np.ndarray:
     given = np.array(twin.mbs.systemData.GetODE2Coordinates_tt(exu.ConfigurationType.Current))
     mbs = rotor.mbs
     accelerations = np.zeros(mbs.systemData.ODE2Size(exu.ConfigurationType.Initial))
-    modal = {}
-    for name, body in rotor.bodies.items():
-        if body.formulation == "ffrf":
-            modal[body.flexible.modal_node] = (body.flexible, twin.bodies[name].flexible)
+    # keyed by the node's number: Exudyn's NodeIndex neither equals nor hashes as an int
+    modal = {int(body.flexible.modal_node): (body.flexible, twin.bodies[name].flexible)
+             for name, body in rotor.bodies.items() if body.formulation == "ffrf"}
     for node in range(mbs.systemData.NumberOfNodes()):
         kind = str(mbs.GetNode(node)["nodeType"])
         if kind in ("GenericData", "PointGround"):
