@@ -72,3 +72,32 @@ def test_every_pole_matched_is_said():
     rows = match_identified(model, _points()[:2], max_frequency=300.0)
     text = report_markdown("Jeffcott rotor", [], [], identified=rows)
     assert "Each of the 2 poles in the Campbell overlay lies within 3% of a linear mode" in text
+
+
+def test_poles_the_transient_step_does_not_resolve_are_listed_apart():
+    """A backward pole 3.8 % below the Jeffcott's backward conical mode (130.4 Hz at
+    2569 rpm), identified at the validation's step of 0.584 ms, turns by
+    (788 + 269) * 0.584e-3 = 0.62 rad per step in the spinning frame, beyond
+    STEP_RESOLUTION_ANGLE: it is listed as beyond the step's resolution with that mode as
+    its nearest, not as a pole the linear model lacks; a 0.3 Hz pole at the same step turns
+    by 0.16 rad and stays unmatched."""
+    from rotormbs.validate.checks import STEP_RESOLUTION_ANGLE
+
+    model = rotormbs.load_model(MODEL)
+    step = 0.584e-3
+    points = [IdentifiedPoint(SPEED, 179.25, 0.01, 1e-5, 1.0, step),
+              IdentifiedPoint(SPEED, 1.9, 0.4, 3e-8, 3e-3, step),
+              IdentifiedPoint(SPEED, -788.0, 0.023, 2.4e-7, 0.07, step)]
+    rows = match_identified(model, points, max_frequency=1000.0)
+    slow, conical = rows[1], rows[2]
+    assert slow["angle_per_step_rad"] == np.float64(269.0 - 1.9) * step
+    assert slow["linear_mode"] is None and not slow["beyond_step_resolution"]
+    assert conical["angle_per_step_rad"] == (788.0 + 269.0) * step > STEP_RESOLUTION_ANGLE
+    assert conical["linear_mode"] is None and conical["beyond_step_resolution"]
+    nearest = conical["nearest_linear_mode"]
+    assert nearest["whirl"] == "backward"
+    assert abs(nearest["frequency_hz"] - 130.4) < 0.2
+    text = report_markdown("Jeffcott rotor", [], [], identified=rows)
+    assert "1 of the 3 poles in the Campbell overlay (crosses there) lies farther" in text
+    assert "## Identified poles beyond the transients' step resolution" in text
+    assert "| 2569 | 125.4 | backward | 0.023 | 0.62 | 130.4 | -3.8% |" in text

@@ -39,6 +39,18 @@ class Check:
 #: checks, for the untracked and the heavily damped modes, whose identification is looser.
 MATCH_TOLERANCE = 0.03
 
+#: Largest angle (rad) a pole may turn per step of its transient and still be resolved:
+#: generalised-alpha's period error, about (omega h)^2 / 12, reaches the checks' 1 % at
+#: sqrt(0.12) = 0.35 rad. The angle is taken at the larger of the pole's rate in space and
+#: in the spinning frame, |omega| and |omega - Omega| (omega signed by whirl): the beam
+#: nodes' tilts are integrated in their body frame, where a backward whirl turns at
+#: |omega| + Omega. Measured on the Jeffcott rotor's backward conical mode (identified from
+#: the validation's transients at 1284 and 2569 rpm, steps h to h/8): -3.24 / -3.87 % at
+#: 0.61 / 0.64 rad per step in the spinning frame, -0.81 / -0.97 % at half of that, the
+#: error falling about fourfold per halving onto the linear mode; the checked modes turn
+#: by at most 0.28 rad under the transients' step rule.
+STEP_RESOLUTION_ANGLE = 0.35
+
 
 @dataclass(frozen=True)
 class IdentifiedPoint:
@@ -55,6 +67,13 @@ class IdentifiedPoint:
     damping_ratio: float
     amplitude_m: float
     relative_amplitude: float
+    step_s: float = 0.0  #: the transient's time step (s); 0: not known
+
+    @property
+    def angle_per_step_rad(self) -> float:
+        """The angle the pole turns per step (:data:`STEP_RESOLUTION_ANGLE`)."""
+        w = self.frequency_rad_s
+        return max(abs(w), abs(w - self.speed_rad_s)) * self.step_s
 
 
 def conservative(model: RotorModel) -> RotorModel:
@@ -176,7 +195,7 @@ def campbell_checks(model: RotorModel, speeds, n_modes: int = 4, tolerance: floa
         strong = strength > 1e-3 * strength.max()
         found = fit.frequency_rad_s[strong]
         overlay += [IdentifiedPoint(float(speed), float(w), float(zeta), float(a),
-                                    float(a / strength.max()))
+                                    float(a / strength.max()), float(step))
                     for w, zeta, a in zip(found, fit.damping_ratio[strong], strength[strong],
                                           strict=True)]
         for k in range(n_modes):
@@ -267,8 +286,11 @@ def match_identified(model: RotorModel, points, max_frequency: float,
     figure) with the linear mode at its speed nearest to it in signed damped frequency
     (same whirl; a mixed mode either sign), or none within ``tolerance`` (relative): then
     ``"linear_mode"`` is None and the point is one the linear model does not have (a pole
-    of the fit, a drive or numerical mode). Dicts for ``validation.json``; frequencies in
-    Hz, speeds in rad/s and rpm."""
+    of the fit, a drive or numerical mode), or one its transient's step does not resolve
+    (``"beyond_step_resolution"``: it turns by more than :data:`STEP_RESOLUTION_ANGLE` per
+    step; ``"nearest_linear_mode"`` then names the nearest linear mode of its whirl and
+    its distance). Dicts for ``validation.json``; frequencies in Hz, speeds in rad/s and
+    rpm."""
     from ..linear.modal import modal
 
     rows, linear = [], {}
@@ -287,15 +309,20 @@ def match_identified(model: RotorModel, points, max_frequency: float,
                       for w, k, whirl in linear[point.speed_rad_s]
                       if np.sign(w) == np.sign(point.frequency_rad_s)]
         best = min(candidates, default=None)
-        match = None
-        if best is not None and best[0] <= tolerance:
-            match = {"mode": best[2], "whirl": best[3],
-                     "frequency_hz": abs(best[1]) / (2 * math.pi),
-                     "relative_distance": best[0]}
-        rows.append({"speed_rad_s": point.speed_rad_s,
-                     "speed_rpm": rad_s_to_rpm(point.speed_rad_s),
-                     "frequency_hz": abs(point.frequency_rad_s) / (2 * math.pi),
-                     "whirl": "forward" if point.frequency_rad_s > 0 else "backward",
-                     "damping_ratio": point.damping_ratio, "amplitude_m": point.amplitude_m,
-                     "relative_amplitude": point.relative_amplitude, "linear_mode": match})
+        nearest = None if best is None else {
+            "mode": best[2], "whirl": best[3], "frequency_hz": abs(best[1]) / (2 * math.pi),
+            "relative_distance": best[0]}
+        match = nearest if best is not None and best[0] <= tolerance else None
+        angle = point.angle_per_step_rad
+        row = {"speed_rad_s": point.speed_rad_s,
+               "speed_rpm": rad_s_to_rpm(point.speed_rad_s),
+               "frequency_hz": abs(point.frequency_rad_s) / (2 * math.pi),
+               "whirl": "forward" if point.frequency_rad_s > 0 else "backward",
+               "damping_ratio": point.damping_ratio, "amplitude_m": point.amplitude_m,
+               "relative_amplitude": point.relative_amplitude, "linear_mode": match,
+               "angle_per_step_rad": angle,
+               "beyond_step_resolution": bool(angle > STEP_RESOLUTION_ANGLE)}
+        if match is None and row["beyond_step_resolution"]:
+            row["nearest_linear_mode"] = nearest
+        rows.append(row)
     return rows
