@@ -284,11 +284,14 @@ def _planes(system):
 
 
 def _split(matrix, plane1, plane2, sign2):
-    a = matrix[np.ix_(plane1, plane1)]
-    b = matrix[np.ix_(plane1, plane2)] * sign2[None, :]
-    c = matrix[np.ix_(plane2, plane1)] * sign2[:, None]
-    d = matrix[np.ix_(plane2, plane2)] * np.outer(sign2, sign2)
-    return a, b, c, d
+    """The four plane blocks of a dense matrix (p2's sign applied), views of one copy."""
+    nc = len(plane1)
+    order = np.concatenate((plane1, plane2))
+    sign = np.concatenate((np.ones(nc), sign2))
+    m = matrix[np.ix_(order, order)]
+    m *= sign[:, None]
+    m *= sign[None, :]
+    return m[:nc, :nc], m[:nc, nc:], m[nc:, :nc], m[nc:, nc:]
 
 
 def _close(x, y, scale):
