@@ -35,6 +35,19 @@ def mac(a, b) -> float:
     return abs(np.vdot(a, b)) ** 2 / (np.vdot(a, a).real * np.vdot(b, b).real)
 
 
+def assert_same_campbell(model, speeds, general, rtol, critical_rtol) -> None:
+    """The automatic Campbell of 6 modes (the isotropic form) and the one on the
+    ``general`` solver: the same tracks to ``rtol``, the same whirl, the same critical
+    speeds to ``critical_rtol``."""
+    auto = campbell(model, speeds, n_modes=6)
+    reference = campbell(model, speeds, n_modes=6, solver=general)
+    np.testing.assert_allclose(auto.eigenvalues.imag, reference.eigenvalues.imag, rtol=rtol)
+    assert auto.whirl == reference.whirl
+    assert len(auto.critical_speeds) == len(reference.critical_speeds) > 0
+    for a, b in zip(auto.critical_speeds, reference.critical_speeds, strict=True):
+        assert a.speed_rad_s == pytest.approx(b.speed_rad_s, rel=critical_rtol)
+
+
 @pytest.mark.parametrize("model", [shaft(6), shaft(25),
                                    rotormbs.load_model(MODELS / "friswell_5_9_1.toml")],
                          ids=["6 elements", "25 elements", "Friswell 5.9.1"])
@@ -65,13 +78,7 @@ def test_campbell_takes_the_isotropic_form_and_agrees_with_the_dense_path():
     space = StateSpace(assemble(model))
     space.eigen(100.0, 8)
     assert space._isotropic is not None
-    auto = campbell(model, speeds, n_modes=6)
-    dense = campbell(model, speeds, n_modes=6, solver=EigenSolver(method="dense"))
-    np.testing.assert_allclose(auto.eigenvalues.imag, dense.eigenvalues.imag, rtol=1e-10)
-    assert auto.whirl == dense.whirl
-    assert len(auto.critical_speeds) == len(dense.critical_speeds) > 0
-    for a, b in zip(auto.critical_speeds, dense.critical_speeds, strict=True):
-        assert a.speed_rad_s == pytest.approx(b.speed_rad_s, rel=1e-9)
+    assert_same_campbell(model, speeds, EigenSolver(method="dense"), 1e-10, 1e-9)
 
 
 def test_rotors_that_are_not_undamped_and_isotropic_go_the_general_way():
@@ -176,13 +183,7 @@ def test_campbell_above_the_dense_size_takes_the_lanczos_path():
     speeds = np.linspace(0.0, 420.0, 12)
     space = StateSpace(assemble(model))
     assert space.isotropic is not None and space.isotropic.uses_lanczos(10)
-    auto = campbell(model, speeds, n_modes=6)
-    general = campbell(model, speeds, n_modes=6, solver=EigenSolver(method="sparse"))
-    np.testing.assert_allclose(auto.eigenvalues.imag, general.eigenvalues.imag, rtol=1e-8)
-    assert auto.whirl == general.whirl
-    assert len(auto.critical_speeds) == len(general.critical_speeds) > 0
-    for a, b in zip(auto.critical_speeds, general.critical_speeds, strict=True):
-        assert a.speed_rad_s == pytest.approx(b.speed_rad_s, rel=1e-8)
+    assert_same_campbell(model, speeds, EigenSolver(method="sparse"), 1e-8, 1e-8)
 
 
 def test_a_speed_where_the_stiffness_is_not_positive_definite_goes_the_general_way():

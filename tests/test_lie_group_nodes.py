@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from start_checks import assert_blade_nodes_centripetal
 from test_runup import orbit_vs_linear, short_rotor_on_cross_coupled_bearings
 
 import rotormbs
@@ -150,8 +151,6 @@ def test_balanced_bladed_rotor_started_at_speed_stays_centred_on_lie_group_nodes
       on Lie-group nodes 4.4e-3, with rho_inf 0.5), Newton at a relative tolerance of
       1e-9 so that what is left is the start's: at the run-ups' 1e-7 Newton's own residual
       leaves 1.2e-5 of it (3.2e-11 m, flat over 1000 steps; ``newton_defaults``)."""
-    import exudyn as exu
-
     from rotormbs.mbs.runup import IntegratorSettings, simulate_runup
     from rotormbs.mbs.start import start_accelerations
     from rotormbs.mbs.system import build_multibody
@@ -162,19 +161,7 @@ def test_balanced_bladed_rotor_started_at_speed_stays_centred_on_lie_group_nodes
     rotor = build_multibody(balanced, (), LIE_GROUP, initial_speed=speed)
     rotor.mbs.Assemble()
     accelerations = start_accelerations(rotor, speed)
-    mbs, checked = rotor.mbs, 0
-    for node in range(mbs.systemData.NumberOfNodes()):
-        if str(mbs.GetNode(node)["nodeType"]) != "RigidBodyRotVecLG":
-            continue
-        x, y, _ = mbs.GetNodeOutput(node, exu.OutputVariableType.Position)
-        if np.hypot(x, y) < 1e-9:
-            continue  # a shaft or turbo node on the axis
-        first = mbs.GetNodeODE2Index(node)
-        centripetal = -speed**2 * np.array([x, y, 0.0])
-        assert np.max(np.abs(accelerations[first:first + 3] - centripetal)) < (
-            1e-3 * speed**2 * np.hypot(x, y))
-        checked += 1
-    assert checked == sum(row.groups * (row.elements * 2 + 1) for row in model.blade_rows)
+    assert_blade_nodes_centripetal(rotor, model, accelerations, speed)
 
     profile = SpeedProfile(kind="ramp", final_speed=speed, start_speed=speed, ramp_time=1e-9)
     result = simulate_runup(balanced, profile, 200 * 1e-4,

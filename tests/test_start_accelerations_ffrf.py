@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from start_checks import assert_blade_nodes_centripetal
 
 import rotormbs
 from rotormbs.mbs.options import MultibodyOptions
@@ -100,8 +101,6 @@ def test_bladed_rotor_with_ffrf_shaft_on_lie_group_nodes_starts_as_on_euler_para
     (without the transfer 1.9e-3, with Exudyn's own start on these nodes 6.0e-5), and
     the balanced rotor's largest orbit is 2.6e-15 m (Euler parameters 1.7e-12 m,
     Exudyn's own start on these nodes 1.1e-8 m)."""
-    import exudyn as exu
-
     from rotormbs.mbs.start import start_accelerations
     from rotormbs.mbs.system import build_multibody
 
@@ -117,16 +116,4 @@ def test_bladed_rotor_with_ffrf_shaft_on_lie_group_nodes_starts_as_on_euler_para
     reference = _modal_field(euler, _own_start(euler))
     np.testing.assert_allclose(_modal_field(rotor, accelerations), reference, rtol=0,
                                atol=1e-9 * np.max(np.abs(reference)))
-    mbs, checked = rotor.mbs, 0
-    for node in range(mbs.systemData.NumberOfNodes()):
-        if str(mbs.GetNode(node)["nodeType"]) != "RigidBodyRotVecLG":
-            continue
-        x, y, _ = mbs.GetNodeOutput(node, exu.OutputVariableType.Position)
-        if np.hypot(x, y) < 1e-9:
-            continue  # a turbo node on the axis
-        first = mbs.GetNodeODE2Index(node)
-        centripetal = -speed**2 * np.array([x, y, 0.0])
-        assert np.max(np.abs(accelerations[first:first + 3] - centripetal)) < (
-            1e-3 * speed**2 * np.hypot(x, y))
-        checked += 1
-    assert checked == sum(row.groups * (row.elements * 2 + 1) for row in model.blade_rows)
+    assert_blade_nodes_centripetal(rotor, model, accelerations, speed)
