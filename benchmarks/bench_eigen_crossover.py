@@ -11,8 +11,9 @@ half-size real symmetric form of :mod:`rotormbs.linear.isotropic` ("isotropic": 
 up to its ``DENSE_DOF``, shift-invert Lanczos above), and the bare work of each path alone
 (``scipy.linalg.eig`` of the prebuilt state matrices; sparse LU +
 ``scipy.sparse.linalg.eigs`` on the prebuilt pencils, with the Campbell's shift, mode count
-and tolerance; the isotropic form's ``nearest_zero`` of the prebuilt R, or sparse LU +
-``lanczos_nearest_zero`` on the prebuilt pencils started as the Campbell starts them). It
+and tolerance; the isotropic form's ``nearest_zero`` of the prebuilt R, or
+``lanczos_nearest_zero``, its band LU included, on the prebuilt pencils started as the
+Campbell starts them). It
 prints per size the dense, sparse, isotropic and bare seconds, the path ``EigenSolver()``
 chooses (for the isotropic form, which way) and its ratio to that path's bare work, and
 ROSS's Campbell time and its ratio to ours where ROSS is found (as in ``bench_linear.py``).
@@ -73,7 +74,7 @@ def bare_dense(space: StateSpace, speed_list) -> callable:
 
 def bare_isotropic(form, speed_list) -> callable:
     """The isotropic form's LAPACK/ARPACK work on prebuilt matrices: :func:`nearest_zero`
-    of each R (dense), or each S's sparse LU and Lanczos from the last speed's vectors."""
+    of each R (dense), or each S's factorisation and Lanczos from the last speed's vectors."""
     n_wanted = N_MODES + TRACKING_MARGIN
     if not form.uses_lanczos(n_wanted):
         matrices = [form.matrix(s)[0] for s in speed_list]

@@ -36,16 +36,17 @@ give the real mode shapes :math:`q = L_K^{-T} y_1`. Two ways to its modes neares
 - above, shift-invert Lanczos at zero (ARPACK ``eigsh``) on the real symmetric pencil
   :math:`S y = \omega B y`, :math:`S = [[0, K_c], [K_c, \Omega G_c]]`,
   :math:`y = (q, \omega q)`, made standard with the sparse factor :math:`L` of :math:`B`:
-  :math:`L^T S^{-1} L x = x / \omega`, :math:`x = L^T y`; one sparse LU of :math:`S` per
-  speed.
+  :math:`L^T S^{-1} L x = x / \omega`, :math:`x = L^T y`; one band LU of :math:`S` per
+  speed (:class:`SymmetricPencil`).
 
 Both replace the nonsymmetric eigenproblem of the 2n states. Accuracy, checked against the
 exact Rayleigh quotients of their own mode shapes (``tests/test_isotropic_eigen.py``; the
-quotient is exact to second order in the shape's error): 3e-13 to 7.7e-12 relative on the
+quotient is exact to second order in the shape's error): 3e-13 to 8.1e-12 relative on the
 10 lowest modes of the 25- to 200-element shafts of ``benchmarks/bench_eigen_crossover.py``
 at rest and at 4000 rpm, where the general sparse shift-invert of the 2n states is off by
-5e-11 to 9.8e-9 (its Arnoldi round-off: a tighter ARPACK tolerance moves it by as much as
-it removes) and ``geev`` of the state matrix agrees with the dense R to 5e-11.
+5e-11 to 2e-8 (its Arnoldi round-off, different from run to run with ARPACK's random
+start: a tighter ARPACK tolerance moves it by as much as it removes) and ``geev`` of the
+state matrix agrees with the dense R to 5e-11.
 Speed: ``benchmarks/bench_eigen_crossover.py``.
 
 :func:`isotropic_form` decides from the assembled matrices themselves (to round-off), so a
@@ -80,6 +81,9 @@ MAX_DOF = 2000
 
 #: ARPACK relative tolerance of the Lanczos path.
 LANCZOS_TOLERANCE = 1e-12
+
+#: Widest band (entries off the diagonal) that the Lanczos path factorises as a band.
+MAX_BAND = 40
 
 
 @dataclass(eq=False)
@@ -148,39 +152,38 @@ class IsotropicForm:
 
     # ---------------------------------------------------------------- Lanczos
     def pencil(self, speed_rad_s: float):
-        r"""The sparse :math:`S(\Omega)` and the factor :math:`L` of :math:`B` (module
-        docstring): ``(S, L, L^T)``."""
+        r""":math:`S(\Omega)` (module docstring, :class:`SymmetricPencil`) and the factor
+        :math:`L` of :math:`B`, both in the interleaved order :math:`(q_1, \omega q_1, q_2,
+        \omega q_2, ...)` that keeps them banded: ``(S, L, L^T)``."""
         nc = len(self.plane1)
 
         def pencil_factors(lk):
             lm = la.cholesky(self.mass, lower=True, check_finite=False)
+            order = np.arange(2 * nc).reshape(2, nc).T.ravel()  # (q, w q) interleaved
             factor = sp.block_diag((sp.csr_matrix(lk), sp.csr_matrix(lm)), format="csr")
+            factor = factor[order][:, order].tocsr()
 
-            def outer(block):  # [[0, X], [X, 0]]
-                block = sp.csr_matrix(block)
-                return sp.bmat([[None, block], [block, None]], format="csc")
+            def interleaved(upper_right, lower_right):
+                blocks = [[None, sp.csr_matrix(upper_right)],
+                          [sp.csr_matrix(upper_right), sp.csr_matrix(lower_right)]]
+                return sp.bmat(blocks, format="csr")[order][:, order]
 
-            gyro = sp.bmat([[sp.csr_matrix((nc, nc)), None],
-                            [None, sp.csr_matrix(self.gyroscopic)]], format="csc")
-            return factor, factor.T.tocsr(), outer(self.stiffness), outer(self.centrifugal), gyro
+            zero = np.zeros((nc, nc))
+            parts = (interleaved(self.stiffness, zero), interleaved(zero, self.gyroscopic),
+                     interleaved(self.centrifugal, zero))
+            return factor, factor.T.tocsr(), SymmetricPencil.of(parts)
 
-        factor, factor_t, s_stiff, s_centrifugal, s_gyro = self._cached(speed_rad_s,
-                                                                        pencil_factors)
-        s = s_stiff + speed_rad_s * s_gyro
-        if s_centrifugal.nnz:
-            s = s + speed_rad_s**2 * s_centrifugal
-        _check_finite(s.data)
-        return s.tocsc(), factor, factor_t
+        factor, factor_t, pattern = self._cached(speed_rad_s, pencil_factors)
+        return pattern.at(speed_rad_s), factor, factor_t
 
     def _lanczos(self, speed_rad_s: float, n_wanted: int):
-        nc = len(self.plane1)
         s, factor, factor_t = self.pencil(speed_rad_s)
         omega, x, lu = lanczos_nearest_zero(s, factor, factor_t, n_wanted + 2, self._start)
         # started from the last speed's modes (a Campbell's neighbour): fewer iterations
         self._start = x.sum(axis=1)
         y = lu.solve(factor @ x) * omega[None, :]  # S^-1 L x = y / omega
         order = np.argsort(omega)
-        return omega[order], y[:nc, order]
+        return omega[order], y[0::2, order]  # q: the even places of (q, w q) interleaved
 
     # ------------------------------------------------------------------ modes
     def signed_modes(self, speed_rad_s: float, n_wanted: int) -> tuple[np.ndarray, np.ndarray]:
@@ -248,13 +251,70 @@ def nearest_zero(r: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
     return values[keep], vectors[:, keep]
 
 
-def lanczos_nearest_zero(s, factor, factor_t, k: int, start=None):
+@dataclass(eq=False)
+class SymmetricPencil:
+    r""":math:`S(\Omega) = S_0 + \Omega S_1 + \Omega^2 S_2` on the sparsity pattern
+    ``rows``, ``cols`` of the three; ``values`` (of :meth:`at`) at one speed. Factorised
+    (:meth:`factor`) by LAPACK's band LU (``dgbtrf``) where the pattern lies within a band
+    of :data:`MAX_BAND` of the diagonal (a shaft's, in the interleaved order: 7), else by
+    SuperLU; on the 50- and 200-element shafts one band solve costs 8 and 25 us against 16
+    and 52 for SuperLU's."""
+
+    rows: np.ndarray
+    cols: np.ndarray
+    parts: tuple
+    size: int
+    values: np.ndarray | None = None
+
+    @classmethod
+    def of(cls, parts) -> SymmetricPencil:
+        union = sp.coo_matrix(sum(abs(p) for p in parts))
+        rows, cols = union.row, union.col
+        return cls(rows, cols, tuple(np.asarray(sp.csr_matrix(p)[rows, cols]).ravel()
+                                     for p in parts), union.shape[0])
+
+    def at(self, speed_rad_s: float) -> SymmetricPencil:
+        stiff, gyro, centrifugal = self.parts
+        values = stiff + speed_rad_s * gyro + speed_rad_s**2 * centrifugal
+        _check_finite(values)
+        return SymmetricPencil(self.rows, self.cols, self.parts, self.size, values)
+
+    def factor(self):
+        """An object whose ``solve`` applies :math:`S^{-1}` to a vector or the columns of a
+        matrix."""
+        band = int(np.max(np.abs(self.rows - self.cols), initial=0))
+        if band > MAX_BAND:
+            matrix = sp.csc_matrix((self.values, (self.rows, self.cols)),
+                                   shape=(self.size, self.size))
+            return spla.splu(matrix)
+        return _BandLU(self.rows, self.cols, self.values, self.size, band)
+
+
+class _BandLU:
+    """LAPACK's band LU (``dgbtrf``/``dgbtrs``) of a square matrix given by its entries."""
+
+    def __init__(self, rows, cols, values, size: int, band: int):
+        storage = np.zeros((3 * band + 1, size))
+        storage[2 * band + rows - cols, cols] = values
+        self.lu, self.pivots, info = lapack.dgbtrf(storage, band, band, overwrite_ab=1)
+        if info != 0:
+            raise la.LinAlgError("singular pencil")
+        self.band = band
+
+    def solve(self, b: np.ndarray) -> np.ndarray:
+        x, _ = lapack.dgbtrs(self.lu, self.band, self.band, b.reshape(len(b), -1),
+                             self.pivots)
+        return x.reshape(b.shape)
+
+
+def lanczos_nearest_zero(s: SymmetricPencil, factor, factor_t, k: int, start=None):
     r"""The ``k`` eigenvalues :math:`\omega` of :math:`S y = \omega L L^T y` nearest zero
-    (``S`` sparse symmetric, ``L`` sparse lower triangular) by ARPACK's Lanczos on
-    :math:`L^T S^{-1} L` (eigenvalues :math:`1/\omega`), from the vector ``start`` if
-    given: ``(omega, x, lu)`` with :math:`x = L^T y` and the sparse LU of ``S``."""
-    lu = spla.splu(s)
-    n = s.shape[0]
+    (``S`` symmetric, a :class:`SymmetricPencil` at one speed, ``L`` sparse lower
+    triangular) by ARPACK's Lanczos on :math:`L^T S^{-1} L` (eigenvalues :math:`1/\omega`),
+    from the vector ``start`` if given: ``(omega, x, lu)`` with :math:`x = L^T y` and the
+    factorisation of ``S``."""
+    lu = s.factor()
+    n = s.size
     operator = spla.LinearOperator((n, n), matvec=lambda v: factor_t @ lu.solve(factor @ v),
                                    dtype=float)
     mu, x = spla.eigsh(operator, k=min(k, n - 2), which="LM", tol=LANCZOS_TOLERANCE,
