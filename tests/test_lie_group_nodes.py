@@ -177,7 +177,7 @@ def test_bladed_rotors_default_to_lie_group_nodes_and_their_settings():
     ``docs/notes/runup_time_split.md``, "Lie-group nodes for the beam rotors"): every rotor
     but a journal-bearing one on Lie-group nodes with spectral radius 0.9 (0.5 with an FFRF
     body, whose frame is an Euler-parameter node) and modified Newton with a Jacobian at
-    the start of every step (at 1e-7 with blade rows, 1e-6 without); journal-bearing
+    the start of every step (at 1e-7 with blade rows, 1e-5 without); journal-bearing
     rotors on Euler parameters with 0.5 and full Newton at 1e-9; a given node type is
     kept. The step limit with 0.9 is 0.45 rad per step on all-beam Lie-group rotors (0.11
     otherwise)."""
@@ -207,7 +207,7 @@ def test_bladed_rotors_default_to_lie_group_nodes_and_their_settings():
     assert runup_spectral_radius(MultibodyOptions(beam_nodes="euler").for_model(friswell)) == 0.5
     assert newton_defaults(pump, "lie_group") == (1e-7, True, True)
     assert newton_defaults(pump, "euler") == (1e-8, False, False)
-    assert newton_defaults(friswell, "lie_group") == (1e-6, True, True)
+    assert newton_defaults(friswell, "lie_group") == (1e-5, True, True)
     assert newton_defaults(friswell, "euler") == (1e-6, True, False)
     assert newton_defaults(journal, "euler") == (1e-9, False, False)
     assert largest_rotation_per_step(0.9, lie_group_beams=True) == 0.45

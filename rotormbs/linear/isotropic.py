@@ -71,9 +71,9 @@ ISOTROPY_TOLERANCE = 1e-12
 #: Largest rotor (free DOF) whose modes come from the dense R (:func:`nearest_zero`); above,
 #: the shift-invert Lanczos. Measured on the uniform shafts of
 #: ``benchmarks/bench_eigen_crossover.py`` (Campbell of 6 modes, one BLAS thread, ms per
-#: speed, dense / Lanczos): 0.74 / 1.60 at 100 DOF, 1.30 / 1.84 at 148, 1.81 / 1.76 at 180,
-#: 2.49 / 1.79 at 204, 5.34 / 2.19 at 308.
-DENSE_DOF = 180
+#: speed, dense / Lanczos): 0.69 / 0.99 at 100 DOF, 0.90 / 1.08 at 116, 1.17 / 1.18 at 132,
+#: 1.24 / 1.16 at 140, 1.26 / 1.09 at 148, 2.45 / 1.23 at 204.
+DENSE_DOF = 132
 
 #: Largest rotor (free DOF) given the isotropic form at all: its checks and factors are
 #: dense (n^2 memory); above, the general sparse path.

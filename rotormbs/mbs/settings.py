@@ -279,14 +279,17 @@ def newton_defaults(model: RotorModel,
     Newton takes a new Jacobian at the start of every step, for ``model`` on
     ``beam_nodes`` (:class:`~rotormbs.mbs.options.MultibodyOptions`).
 
-    Rotors without blades: 1e-6 and modified Newton (fastest, measured; 1e-8 costs 15 %
-    on the Friswell and Jeffcott run-ups for identical orbits), on Lie-group nodes with a
-    Jacobian at the start of every step: Newton there converges linearly, by about
-    Omega h / 2 per iteration (Exudyn's sparse path leaves out the rotations' tangent
-    operator), and a Jacobian kept over steps is turned by the spin since; one per step
-    carries the Friswell run-up in 2.90 iterations (5.83 with one kept), with a peak orbit
-    within 5e-8 of full Newton's at 1e-10 (``docs/notes/runup_time_split.md``, "Lie-group
-    nodes for the beam rotors"). With blade rows on
+    Rotors without blades: modified Newton, on Euler-parameter nodes at 1e-6 (fastest,
+    measured; 1e-8 costs 15 % on the Friswell and Jeffcott run-ups for identical orbits),
+    on Lie-group nodes at 1e-5 with a Jacobian at the start of every step: Newton there
+    converges linearly, by about Omega h / 2 per iteration (Exudyn's sparse path leaves out
+    the rotations' tangent operator), and a Jacobian kept over steps is turned by the spin
+    since; one per step carries the Friswell run-up in 2.31 iterations (2.90 at 1e-6, 5.83
+    with a Jacobian kept), with a peak orbit within 2.6e-7 of full Newton's at 1e-10 at the
+    same step (Jeffcott 5e-8, AMB rotor 0; the step's own error is 1e-3 to 4e-3:
+    ``docs/notes/runup_time_split.md``, "Lie-group nodes for the beam rotors"); the drops of
+    the touchdown tests at 1e-5 and 1e-6 give the same summary (peaks, penetration,
+    energies, spin-down) to 1e-4 in 13-17 % fewer iterations. With blade rows on
     Lie-group nodes: modified Newton with a Jacobian at the start of every step, at 1e-7:
     the blades start each step at the rotor's rigid turn (:mod:`rotormbs.mbs.predictor`),
     where the residual is about a tenth of the solver's own start's, so 1e-7 stops Newton
@@ -321,7 +324,9 @@ def newton_defaults(model: RotorModel,
         return 1e-8, False, False
     if model.has_journal_bearings:
         return 1e-9, False, False
-    return 1e-6, True, beam_nodes == "lie_group"
+    if beam_nodes == "lie_group":
+        return 1e-5, True, True
+    return 1e-6, True, False
 
 
 def simulation_settings(
