@@ -138,11 +138,15 @@ def test_isotropic_frequencies_equal_the_exact_rayleigh_quotients_of_their_shape
             assert omega[j] == pytest.approx(exact, rel=1e-10)
 
 
-def test_lanczos_and_dense_isotropic_modes_agree():
+@pytest.mark.parametrize("stiffening", [0.0, 1e-6], ids=["plain", "speed-squared stiffening"])
+def test_lanczos_and_dense_isotropic_modes_agree(stiffening):
     """The 50-element shaft through the Lanczos path and through the dense R (forced): the
     same 10 signed frequencies to 1e-10 and shapes with MAC 1 - 1e-9, at rest (forward and
-    backward equal) and at speed."""
+    backward equal) and at speed; also with a stiffness growing with the speed squared
+    (K_c + Omega^2 1e-6 K_c put into the form; measured 5.6e-12..1.3e-11), where both
+    refactorise at every speed."""
     form = isotropic_form(assemble(shaft(50)))
+    form.centrifugal = stiffening * form.stiffness
     for speed in (0.0, 300.0, 1000.0):
         lanczos = form._lanczos(speed, 10)
         dense = form._dense(speed, 10)
