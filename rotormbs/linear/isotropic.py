@@ -93,7 +93,8 @@ class IsotropicForm:
     ``plane1`` and ``plane2`` are the free-DOF indices of :math:`p_1 = (x, r_y)` and
     :math:`p_2 = (y, -r_x)` (in pairs), ``sign2`` the sign that turns the free DOF into
     :math:`p_2` (-1 for :math:`r_x`); ``stiffness``, ``centrifugal``, ``mass`` and
-    ``gyroscopic`` are :math:`K_c`, its speed-squared part, :math:`M_c` and :math:`G_c`."""
+    ``gyroscopic`` are :math:`K_c`, its speed-squared part, :math:`M_c` and :math:`G_c`,
+    ``mass_factor`` :math:`L_M`."""
 
     plane1: np.ndarray
     plane2: np.ndarray
@@ -102,6 +103,7 @@ class IsotropicForm:
     centrifugal: np.ndarray
     mass: np.ndarray
     gyroscopic: np.ndarray
+    mass_factor: np.ndarray
     n_dofs: int
     _factors: dict = field(default_factory=dict, init=False, repr=False)
     _start: np.ndarray | None = field(default=None, init=False, repr=False)
@@ -127,7 +129,7 @@ class IsotropicForm:
         nc = len(self.plane1)
 
         def dense_factors(lk):
-            mass_factor = la.cholesky(self.mass, lower=True, check_finite=False)
+            mass_factor = self.mass_factor
             coupling = la.solve_triangular(mass_factor, lk, lower=True,
                                            check_finite=False)  # L_M^-1 L_K
             gyro = la.solve_triangular(mass_factor, self.gyroscopic, lower=True,
@@ -158,7 +160,7 @@ class IsotropicForm:
         nc = len(self.plane1)
 
         def pencil_factors(lk):
-            lm = la.cholesky(self.mass, lower=True, check_finite=False)
+            lm = self.mass_factor
             order = np.arange(2 * nc).reshape(2, nc).T.ravel()  # (q, w q) interleaved
             factor = sp.block_diag((sp.csr_matrix(lk), sp.csr_matrix(lm)), format="csr")
             factor = factor[order][:, order].tocsr()
@@ -216,6 +218,27 @@ class IsotropicForm:
         if max(rows1.max(initial=0), rows2.max(initial=0)) >= n_rows:
             return None
         return rows1, rows2, n_rows
+
+    def ordered_modes(self, speed_rad_s: float, n_modes: int):
+        """The ``n_modes`` lowest modes as the general path orders and labels them: by
+        frequency, equal frequencies (at rest) backward first as
+        ``modal._circularise_degenerate`` orders them, rigid-body roots left out; whirl
+        forward where the signed frequency is positive (a mode without translation: mixed).
+        Returns ``(omega, q, labels)`` (:meth:`signed_modes`); raises ``LinAlgError`` where
+        the stiffness has no Cholesky factor at this speed."""
+        from .modal import rigid_body_tolerance
+
+        omega, shapes_c = self.signed_modes(speed_rad_s, n_modes)
+        order = np.argsort(np.abs(omega), kind="stable")
+        size = np.abs(omega[order])
+        cluster = np.cumsum(np.concatenate(([True], np.diff(size) > 1e-7 * size[1:])))
+        order = order[np.lexsort((omega[order], cluster))]
+        omega = omega[order]
+        keep = np.abs(omega) > rigid_body_tolerance(omega)
+        omega, shapes_c = omega[keep][:n_modes], shapes_c[:, order[keep][:n_modes]]
+        moves = np.any(shapes_c[self.sign2 > 0] != 0, axis=0)  # the x translations
+        labels = np.where(moves, np.where(omega > 0, "forward", "backward"), "mixed")
+        return omega, shapes_c, tuple(labels.tolist())
 
     def eigen(self, speed_rad_s: float, n_wanted: int) -> tuple[np.ndarray, np.ndarray]:
         r"""Eigenvalues :math:`i|\omega|` of at least the ``n_wanted`` modes nearest zero
@@ -392,11 +415,11 @@ def isotropic_form(system) -> IsotropicForm | None:
             return None
     try:
         la.cholesky(blocks["stiffness"], lower=True, check_finite=False)
-        la.cholesky(blocks["mass"], lower=True, check_finite=False)
+        mass_factor = la.cholesky(blocks["mass"], lower=True, check_finite=False)
     except la.LinAlgError:
         return None  # a free-free rotor, or a DOF without mass: the general way
     return IsotropicForm(plane1=plane1, plane2=plane2, sign2=sign2,
                          stiffness=blocks["stiffness"], centrifugal=blocks["centrifugal"],
                          mass=blocks["mass"], gyroscopic=0.5 * (blocks["gyroscopic"]
                                                                 + blocks["gyroscopic"].T),
-                         n_dofs=system.n_dofs)
+                         mass_factor=mass_factor, n_dofs=system.n_dofs)

@@ -243,35 +243,24 @@ class StateSpace:
         form, omega = self.isotropic, None
         if form is not None:
             try:
-                omega, shapes_c = form.signed_modes(speed_rad_s, n_modes)
+                omega, shapes_c, whirl = form.ordered_modes(speed_rad_s, n_modes)
             except la.LinAlgError:
                 pass  # stiffness not positive definite at this speed: the general way
         if omega is None:
             values, shapes = self._general_eigen(speed_rad_s, n_modes)
             return modes_from_eigen(self.system, speed_rad_s, values, shapes, n_modes,
                                     advice=self.advice)
-        order = np.argsort(np.abs(omega), kind="stable")
-        # equal frequencies (at rest): backward first, as _circularise_degenerate orders them
-        size = np.abs(omega[order])
-        cluster = np.cumsum(np.concatenate(([True], np.diff(size) > 1e-7 * size[1:])))
-        order = order[np.lexsort((omega[order], cluster))]
-        omega = omega[order]
-        keep = np.abs(omega) > rigid_body_tolerance(omega)
-        omega, shapes_c = omega[keep][:n_modes], shapes_c[:, order[keep][:n_modes]]
         if self._layout is None:
             self._layout = form.nodal_layout(self.system) or False
         if self._layout:
             full = form.full_shapes(omega, shapes_c, self._layout)
         else:
             full = self.system.expand(form.full_shapes(omega, shapes_c))
-        full = _normalise(full)
-        moves = np.any(full[X::DOFS_PER_NODE] != 0, axis=0)
-        labels = np.where(moves, np.where(omega > 0, "forward", "backward"), "mixed")
         if self._nodes_z is None:
             self._nodes_z = self.system.nodes_z
         return ModalResult(speed_rad_s=float(speed_rad_s), eigenvalues=1j * np.abs(omega),
-                           mode_shapes=full, whirl=tuple(labels.tolist()),
-                           nodes_z=self._nodes_z, real_roots=np.zeros(0), advice=self.advice)
+                           mode_shapes=_normalise(full), whirl=whirl, nodes_z=self._nodes_z,
+                           real_roots=np.zeros(0), advice=self.advice)
 
     @property
     def advice(self) -> str:
