@@ -285,8 +285,8 @@ def newton_defaults(model: RotorModel,
     converges linearly, by about Omega h / 2 per iteration (Exudyn's sparse path leaves out
     the rotations' tangent operator), and a Jacobian kept over steps is turned by the spin
     since; one per step carries the Friswell run-up in 2.31 iterations (2.90 at 1e-6, 5.83
-    with a Jacobian kept), with a peak orbit within 2.6e-7 of full Newton's at 1e-10 at the
-    same step (Jeffcott 5e-8, AMB rotor 0; the step's own error is 1e-3 to 4e-3:
+    with a Jacobian kept), with a peak orbit within 2.7e-7 of full Newton's at 1e-10 at the
+    same step (Jeffcott 5.1e-8, AMB rotor 6.8e-9; the step's own error is 1e-3 to 4e-3:
     ``docs/notes/runup_time_split.md``, "Lie-group nodes for the beam rotors"); the drops of
     the touchdown tests at 1e-5 and 1e-6 give the same summary (peaks, penetration,
     energies, spin-down) to 1e-4 in 13-17 % fewer iterations. With blade rows on
